@@ -1,0 +1,493 @@
+//! A thin layer over `obvhs`: one tree per entity kind per mesh, and the traversals picking
+//! needs (obvhs builds the trees; it has no distance-bounded traversal, so that is ours).
+//!
+//! Trees are built in mesh-local `f32` coordinates. After the build, primitives are reordered
+//! into leaf order ("direct layout"), so a leaf's `first_index .. first_index + prim_count`
+//! indexes our primitive arrays without obvhs's `primitive_indices` indirection.
+
+use std::time::Duration;
+
+use glam::{DVec3, Vec3, Vec3A};
+use obvhs::{BvhBuildParams, aabb::Aabb, bvh2::Bvh2, bvh2::builder::build_bvh2};
+
+use crate::mesh::Topology;
+
+/// An axis-aligned box in mesh-local `f32` coordinates (relative to the mesh centre).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LocalAabb {
+    /// Minimum corner.
+    pub min: Vec3,
+    /// Maximum corner.
+    pub max: Vec3,
+}
+
+impl LocalAabb {
+    /// The empty box (min > max).
+    pub const EMPTY: LocalAabb = LocalAabb {
+        min: Vec3::splat(f32::INFINITY),
+        max: Vec3::splat(f32::NEG_INFINITY),
+    };
+
+    /// Whether the box contains nothing.
+    pub fn is_empty(&self) -> bool {
+        self.min.x > self.max.x
+    }
+
+    fn union(&self, other: &LocalAabb) -> LocalAabb {
+        LocalAabb {
+            min: self.min.min(other.min),
+            max: self.max.max(other.max),
+        }
+    }
+}
+
+/// A segment of an edge polyline, in leaf order.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SegmentRef {
+    /// Position indices of the two ends.
+    pub a: u32,
+    pub b: u32,
+    /// Edge (polyline) id.
+    pub edge: u32,
+    /// Index of the segment within its polyline.
+    pub segment: u32,
+}
+
+/// A tree over primitives of one kind.
+#[derive(Debug, Default)]
+pub(crate) struct Tree {
+    pub nodes: Vec<obvhs::bvh2::node::Bvh2Node>,
+}
+
+impl Tree {
+    /// Builds a tree over `boxes`; returns it and the leaf order (`order[slot] = primitive`).
+    fn build(boxes: &[Aabb], params: BvhBuildParams) -> (Tree, Vec<u32>) {
+        if boxes.is_empty() {
+            return (Tree::default(), Vec::new());
+        }
+        let bvh: Bvh2 = build_bvh2(boxes, params, &mut Duration::default());
+        let mut nodes = bvh.nodes;
+        nodes.shrink_to_fit();
+        (Tree { nodes }, bvh.primitive_indices)
+    }
+
+    fn bounds(&self) -> LocalAabb {
+        match self.nodes.first() {
+            Some(root) => LocalAabb {
+                min: root.aabb.min.into(),
+                max: root.aabb.max.into(),
+            },
+            None => LocalAabb::EMPTY,
+        }
+    }
+
+    fn memory_bytes(&self) -> usize {
+        self.nodes.capacity() * std::mem::size_of::<obvhs::bvh2::node::Bvh2Node>()
+    }
+}
+
+/// The three per-mesh trees and their primitives in leaf order.
+#[derive(Debug, Default)]
+pub(crate) struct EntityTrees {
+    pub faces: Tree,
+    /// Corner position indices of each triangle, in leaf order.
+    pub face_corners: Vec<[u32; 3]>,
+    /// Input triangle index of each leaf slot.
+    pub face_triangles: Vec<u32>,
+    pub edges: Tree,
+    pub edge_segments: Vec<SegmentRef>,
+    pub vertices: Tree,
+    /// Position index of each vertex entity, in leaf order.
+    pub vertex_points: Vec<u32>,
+}
+
+/// Build preset for mesh trees: obvhs's `fast_build` (PLOC with a short search and a light
+/// reinsertion pass), the best build-time/quality trade-off measured for closest-point queries.
+fn mesh_build_params() -> BvhBuildParams {
+    BvhBuildParams::fast_build()
+}
+
+fn aabb_of(points: &[Vec3]) -> Aabb {
+    let mut min = Vec3A::splat(f32::INFINITY);
+    let mut max = Vec3A::splat(f32::NEG_INFINITY);
+    for &p in points {
+        min = min.min(p.into());
+        max = max.max(p.into());
+    }
+    Aabb::new(min, max)
+}
+
+impl EntityTrees {
+    pub(crate) fn build(positions: &[Vec3], triangles: &[[u32; 3]], topology: &Topology) -> Self {
+        let p = |i: u32| positions[i as usize];
+
+        let live: Vec<u32> = (0..triangles.len() as u32)
+            .filter(|&t| !topology.degenerate[t as usize])
+            .collect();
+        let boxes: Vec<Aabb> = live
+            .iter()
+            .map(|&t| {
+                let c = triangles[t as usize];
+                aabb_of(&[p(c[0]), p(c[1]), p(c[2])])
+            })
+            .collect();
+        let (faces, order) = Tree::build(&boxes, mesh_build_params());
+        drop(boxes);
+        let face_triangles: Vec<u32> = order.iter().map(|&k| live[k as usize]).collect();
+        let face_corners: Vec<[u32; 3]> = face_triangles
+            .iter()
+            .map(|&t| triangles[t as usize])
+            .collect();
+
+        let mut segments = Vec::new();
+        for e in 0..topology.edge_count() {
+            let pts = topology.edge(e);
+            for (s, w) in pts.windows(2).enumerate() {
+                segments.push(SegmentRef {
+                    a: w[0],
+                    b: w[1],
+                    edge: e as u32,
+                    segment: s as u32,
+                });
+            }
+        }
+        let boxes: Vec<Aabb> = segments
+            .iter()
+            .map(|s| aabb_of(&[p(s.a), p(s.b)]))
+            .collect();
+        let (edges, order) = Tree::build(&boxes, mesh_build_params());
+        let edge_segments: Vec<SegmentRef> = order.iter().map(|&k| segments[k as usize]).collect();
+
+        let boxes: Vec<Aabb> = topology
+            .vertices
+            .iter()
+            .map(|&v| aabb_of(&[p(v)]))
+            .collect();
+        let (vertices, order) = Tree::build(&boxes, mesh_build_params());
+        let vertex_points: Vec<u32> = order
+            .iter()
+            .map(|&k| topology.vertices[k as usize])
+            .collect();
+
+        EntityTrees {
+            faces,
+            face_corners,
+            face_triangles,
+            edges,
+            edge_segments,
+            vertices,
+            vertex_points,
+        }
+    }
+
+    pub(crate) fn bounds(&self) -> LocalAabb {
+        self.faces
+            .bounds()
+            .union(&self.edges.bounds())
+            .union(&self.vertices.bounds())
+    }
+
+    pub(crate) fn memory_bytes(&self) -> usize {
+        self.faces.memory_bytes()
+            + self.edges.memory_bytes()
+            + self.vertices.memory_bytes()
+            + self.face_corners.capacity() * 12
+            + self.face_triangles.capacity() * 4
+            + self.edge_segments.capacity() * std::mem::size_of::<SegmentRef>()
+            + self.vertex_points.capacity() * 4
+    }
+}
+
+/// A depth-first stack that lives on the call stack for trees up to 64 levels deep and spills
+/// to the heap only beyond that, so queries do not allocate.
+struct TraversalStack {
+    inline: [(u32, f64); 64],
+    len: usize,
+    spill: Vec<(u32, f64)>,
+}
+
+impl TraversalStack {
+    #[inline]
+    fn new() -> Self {
+        Self {
+            inline: [(0, 0.0); 64],
+            len: 0,
+            spill: Vec::new(),
+        }
+    }
+
+    #[inline]
+    fn push(&mut self, item: (u32, f64)) {
+        if self.len < self.inline.len() {
+            self.inline[self.len] = item;
+            self.len += 1;
+        } else {
+            self.spill.push(item);
+        }
+    }
+
+    #[inline]
+    fn pop(&mut self) -> Option<(u32, f64)> {
+        if let Some(item) = self.spill.pop() {
+            return Some(item);
+        }
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        Some(self.inline[self.len])
+    }
+}
+
+/// Counters of one traversal, added into the cursor statistics.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct TraversalCounters {
+    /// Tree nodes whose box was tested.
+    pub nodes_visited: u64,
+    /// Exact primitive tests (closest point, overlap or ray-triangle).
+    pub exact_tests: u64,
+}
+
+/// Best-first depth-first traversal with pruning.
+///
+/// `bound(min, max)` gives a lower bound of the key of anything inside the node box, or
+/// `f64::INFINITY` to cull it. Children are visited nearest bound first; a node is skipped
+/// when its bound exceeds `*best` (the key of the best primitive so far, which `leaf` may
+/// lower). `leaf(first, count, best)` handles a leaf's primitive slots.
+///
+/// The bound must never exceed the true key: a wrong bound silently loses hits (unit-tested in
+/// `tests::bounds_are_lower_bounds`).
+#[inline]
+pub(crate) fn traverse<B, L>(
+    tree: &Tree,
+    best: &mut f64,
+    counters: &mut TraversalCounters,
+    mut bound: B,
+    mut leaf: L,
+) where
+    B: FnMut(DVec3, DVec3) -> f64,
+    L: FnMut(usize, usize, &mut f64),
+{
+    let nodes = &tree.nodes;
+    let Some(root) = nodes.first() else {
+        return;
+    };
+    let node_box = |n: &obvhs::bvh2::node::Bvh2Node| {
+        (
+            DVec3::from(n.aabb.min.as_dvec3()),
+            DVec3::from(n.aabb.max.as_dvec3()),
+        )
+    };
+    counters.nodes_visited += 1;
+    let (lo, hi) = node_box(root);
+    let root_bound = bound(lo, hi);
+    if root_bound == f64::INFINITY || root_bound > *best {
+        return;
+    }
+    let mut stack = TraversalStack::new();
+    stack.push((0, root_bound));
+    while let Some((index, node_bound)) = stack.pop() {
+        if node_bound > *best {
+            continue;
+        }
+        let node = &nodes[index as usize];
+        if node.is_leaf() {
+            counters.exact_tests += node.prim_count as u64;
+            leaf(node.first_index as usize, node.prim_count as usize, best);
+            continue;
+        }
+        let left = node.first_index;
+        let right = left + 1;
+        counters.nodes_visited += 2;
+        let (l_lo, l_hi) = node_box(&nodes[left as usize]);
+        let (r_lo, r_hi) = node_box(&nodes[right as usize]);
+        let bl = bound(l_lo, l_hi);
+        let br = bound(r_lo, r_hi);
+        let keep_l = bl != f64::INFINITY && bl <= *best;
+        let keep_r = br != f64::INFINITY && br <= *best;
+        match (keep_l, keep_r) {
+            (true, true) => {
+                if bl <= br {
+                    stack.push((right, br));
+                    stack.push((left, bl));
+                } else {
+                    stack.push((left, bl));
+                    stack.push((right, br));
+                }
+            }
+            (true, false) => stack.push((left, bl)),
+            (false, true) => stack.push((right, br)),
+            (false, false) => {}
+        }
+    }
+}
+
+/// Whether two boxes overlap (touching counts).
+#[inline]
+pub(crate) fn boxes_overlap(a_min: DVec3, a_max: DVec3, b_min: DVec3, b_max: DVec3) -> bool {
+    a_min.cmple(b_max).all() && b_min.cmple(a_max).all()
+}
+
+/// Entry parameter of a ray into a box, or infinity when it misses within `[0, t_max]`.
+#[inline]
+pub(crate) fn ray_box_entry(
+    origin: DVec3,
+    inv_dir: DVec3,
+    t_max: f64,
+    min: DVec3,
+    max: DVec3,
+) -> f64 {
+    let t0 = (min - origin) * inv_dir;
+    let t1 = (max - origin) * inv_dir;
+    // NaN (0 · ∞ when the origin lies on a slab plane of a flat box) is treated as "inside the
+    // slab" by min/max, which keeps the test conservative.
+    let t_near = t0.min(t1).max_element().max(0.0);
+    let t_far = t0.max(t1).min_element().min(t_max);
+    if t_near <= t_far {
+        t_near
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// The dynamic top-level tree over objects' world boxes (`f32`, rounded outwards).
+#[derive(Clone, Default)]
+pub(crate) struct ObjectTree {
+    bvh: Bvh2,
+}
+
+impl std::fmt::Debug for ObjectTree {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ObjectTree")
+            .field("nodes", &self.bvh.nodes.len())
+            .finish()
+    }
+}
+
+/// Rounds an `f64` box outwards to `f32`, so the `f32` box always contains the `f64` one.
+pub(crate) fn outward_f32_box(min: DVec3, max: DVec3) -> Aabb {
+    let down = |x: f64| {
+        let f = x as f32;
+        if (f as f64) > x { f.next_down() } else { f }
+    };
+    let up = |x: f64| {
+        let f = x as f32;
+        if (f as f64) < x { f.next_up() } else { f }
+    };
+    Aabb::new(
+        Vec3A::new(down(min.x), down(min.y), down(min.z)),
+        Vec3A::new(up(max.x), up(max.y), up(max.z)),
+    )
+}
+
+impl ObjectTree {
+    /// Inserts object `slot` with the given world box.
+    pub(crate) fn insert(&mut self, slot: u32, aabb: Aabb) {
+        self.bvh.insert_primitive(aabb, slot);
+    }
+
+    /// Moves object `slot` to a new world box: the leaf is resized and reinserted where it fits
+    /// best, which keeps the tree quality without a rebuild.
+    pub(crate) fn update(&mut self, slot: u32, aabb: Aabb) {
+        self.bvh.move_primitive(aabb, slot);
+    }
+
+    /// Removes object `slot`.
+    pub(crate) fn remove(&mut self, slot: u32) {
+        if self.bvh.nodes.len() <= 1 {
+            self.bvh = Bvh2::default();
+        } else {
+            self.bvh.remove_primitive(slot);
+        }
+    }
+
+    /// A read-only copy for a snapshot: only the nodes and the slot mapping.
+    pub(crate) fn freeze(&self) -> FrozenObjectTree {
+        FrozenObjectTree {
+            tree: Tree {
+                nodes: self.bvh.nodes.clone(),
+            },
+            slots: self.bvh.primitive_indices.clone(),
+        }
+    }
+}
+
+/// The object tree as published in a snapshot.
+#[derive(Debug, Default)]
+pub(crate) struct FrozenObjectTree {
+    pub tree: Tree,
+    /// Object slot of each leaf primitive index.
+    pub slots: Vec<u32>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bounds_are_lower_bounds() {
+        // The point-box bound used by nearest queries never exceeds the distance to any point
+        // inside the box; the ray bound never exceeds the parameter of any point of the box hit.
+        let min = DVec3::new(-1.0, 0.5, 2.0);
+        let max = DVec3::new(1.0, 1.5, 3.0);
+        let mut state = 7u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..2000 {
+            let p = DVec3::new(next() * 8.0 - 4.0, next() * 8.0 - 4.0, next() * 8.0 - 4.0);
+            let inside = min + (max - min) * DVec3::new(next(), next(), next());
+            let bound = crate::geom::distance_squared_point_aabb(p, min, max);
+            assert!(bound <= p.distance_squared(inside) + 1e-12);
+            let dir = (inside - p).normalize();
+            let t = ray_box_entry(p, dir.recip(), f64::INFINITY, min, max);
+            assert!(
+                t <= p.distance(inside) + 1e-9,
+                "ray bound {t} beyond the point"
+            );
+        }
+    }
+
+    #[test]
+    fn outward_rounding_contains_the_f64_box() {
+        let min = DVec3::new(1.0e7 + 0.1, -3.3333333333, 0.1);
+        let max = DVec3::new(1.0e7 + 0.2, -1.1111111111, 0.2);
+        let b = outward_f32_box(min, max);
+        assert!((b.min.x as f64) <= min.x && (b.max.x as f64) >= max.x);
+        assert!((b.min.y as f64) <= min.y && (b.max.y as f64) >= max.y);
+        assert!((b.min.z as f64) <= min.z && (b.max.z as f64) >= max.z);
+    }
+
+    #[test]
+    fn object_tree_insert_move_remove() {
+        let mut tree = ObjectTree::default();
+        for slot in 0..10u32 {
+            let lo = DVec3::splat(slot as f64 * 3.0);
+            tree.insert(slot, outward_f32_box(lo, lo + 1.0));
+        }
+        tree.update(3, outward_f32_box(DVec3::splat(-50.0), DVec3::splat(-49.0)));
+        tree.remove(5);
+        let frozen = tree.freeze();
+        let mut found = Vec::new();
+        let mut counters = TraversalCounters::default();
+        let mut best = f64::INFINITY;
+        traverse(
+            &frozen.tree,
+            &mut best,
+            &mut counters,
+            |lo, hi| {
+                if boxes_overlap(lo, hi, DVec3::splat(-60.0), DVec3::splat(100.0)) {
+                    0.0
+                } else {
+                    f64::INFINITY
+                }
+            },
+            |first, count, _| found.extend((first..first + count).map(|i| frozen.slots[i])),
+        );
+        found.sort_unstable();
+        assert_eq!(found, vec![0, 1, 2, 3, 4, 6, 7, 8, 9]);
+    }
+}

@@ -1,0 +1,452 @@
+//! Topology derivation: welding, faces, feature edges chained into polylines, vertices.
+
+use glam::{DVec3, Vec3};
+
+use super::MeshDesc;
+use crate::error::{Error, ErrorKind, Result};
+
+/// The pickable entities of a mesh, in position indices.
+#[derive(Debug, Default)]
+pub struct Topology {
+    /// Position indices of the vertex entities, sorted, no two at the same position.
+    pub(crate) vertices: Vec<u32>,
+    /// Polyline `e` is `edge_points[edge_offsets[e] .. edge_offsets[e + 1]]`.
+    pub(crate) edge_offsets: Vec<u32>,
+    /// Position indices along all polylines.
+    pub(crate) edge_points: Vec<u32>,
+    /// Face id of each triangle (input order).
+    pub(crate) triangle_faces: Vec<u32>,
+    /// Whether each triangle has zero area (never reported as a face hit).
+    pub(crate) degenerate: Vec<bool>,
+    /// Number of distinct faces.
+    pub(crate) face_count: usize,
+    /// Every edge shared by an even, non-zero number of triangles.
+    pub(crate) auto_closed: bool,
+}
+
+/// `u32::MAX` marks "no neighbour" in adjacency arrays.
+const NONE: u32 = u32::MAX;
+
+impl Topology {
+    /// Derives the entities from a validated description.
+    pub(crate) fn derive(
+        desc: &MeshDesc<'_>,
+        positions: &[Vec3],
+        triangles: &[[u32; 3]],
+    ) -> Result<Self> {
+        let weld = weld_identical_positions(positions);
+        let degenerate: Vec<bool> = triangles
+            .iter()
+            .map(|t| is_degenerate(positions, &weld, t))
+            .collect();
+        let normals: Vec<DVec3> = triangles
+            .iter()
+            .map(|t| triangle_normal(positions, t))
+            .collect();
+
+        // Undirected welded edges of every triangle with three distinct welded corners, sorted
+        // so that the triangles sharing an edge are adjacent in the list.
+        let mut half_edges: Vec<(u64, u32)> = Vec::new();
+        half_edges
+            .try_reserve_exact(triangles.len() * 3)
+            .map_err(|_| Error::new(ErrorKind::OutOfMemory, "add_mesh: edge table"))?;
+        for (t, tri) in triangles.iter().enumerate() {
+            let w = [
+                weld[tri[0] as usize],
+                weld[tri[1] as usize],
+                weld[tri[2] as usize],
+            ];
+            if w[0] == w[1] || w[1] == w[2] || w[2] == w[0] {
+                continue;
+            }
+            for k in 0..3 {
+                let (a, b) = (w[k], w[(k + 1) % 3]);
+                let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
+                half_edges.push((key, t as u32));
+            }
+        }
+        half_edges.sort_unstable();
+
+        let auto_closed = !half_edges.is_empty() && {
+            let mut closed = true;
+            let mut i = 0;
+            while i < half_edges.len() {
+                let j = group_end(&half_edges, i);
+                if (j - i) % 2 != 0 {
+                    closed = false;
+                    break;
+                }
+                i = j;
+            }
+            closed
+        };
+
+        let (triangle_faces, face_count) = match desc.face_ids {
+            Some(ids) => {
+                let mut distinct: Vec<u32> = ids.to_vec();
+                distinct.sort_unstable();
+                distinct.dedup();
+                (ids.to_vec(), distinct.len())
+            }
+            None => derive_faces(
+                triangles,
+                &degenerate,
+                &normals,
+                &half_edges,
+                desc.coplanar_angle_degrees,
+            ),
+        };
+
+        let (edge_offsets, edge_points, chain_breaks) = match desc.edges {
+            Some(edges) => (edges.offsets.to_vec(), edges.indices.to_vec(), Vec::new()),
+            None => {
+                let cos_feature = desc.feature_angle_degrees.to_radians().cos();
+                let segments = feature_segments(
+                    &half_edges,
+                    &degenerate,
+                    &normals,
+                    &triangle_faces,
+                    desc.face_ids.is_some(),
+                    cos_feature,
+                );
+                chain_polylines(positions, &segments, cos_feature)
+            }
+        };
+
+        let vertices = match desc.vertices {
+            Some(v) => {
+                let mut v: Vec<u32> = v.iter().map(|&i| weld[i as usize]).collect();
+                v.sort_unstable();
+                v.dedup();
+                v
+            }
+            None => {
+                let mut v = chain_breaks;
+                if desc.edges.is_some() {
+                    for e in 0..edge_offsets.len().saturating_sub(1) {
+                        v.push(weld[edge_points[edge_offsets[e] as usize] as usize]);
+                        v.push(weld[edge_points[edge_offsets[e + 1] as usize - 1] as usize]);
+                    }
+                }
+                let mut used = vec![false; positions.len()];
+                for tri in triangles {
+                    for &i in tri {
+                        used[weld[i as usize] as usize] = true;
+                    }
+                }
+                for &i in &edge_points {
+                    used[weld[i as usize] as usize] = true;
+                }
+                for (i, &w) in weld.iter().enumerate() {
+                    if w as usize == i && !used[i] {
+                        v.push(i as u32);
+                    }
+                }
+                v.sort_unstable();
+                v.dedup();
+                v
+            }
+        };
+
+        Ok(Topology {
+            vertices,
+            edge_offsets,
+            edge_points,
+            triangle_faces,
+            degenerate,
+            face_count,
+            auto_closed,
+        })
+    }
+
+    /// Bytes held.
+    pub(crate) fn memory_bytes(&self) -> usize {
+        (self.vertices.capacity()
+            + self.edge_offsets.capacity()
+            + self.edge_points.capacity()
+            + self.triangle_faces.capacity())
+            * 4
+            + self.degenerate.capacity()
+    }
+
+    /// Number of polylines.
+    pub(crate) fn edge_count(&self) -> usize {
+        self.edge_offsets.len().saturating_sub(1)
+    }
+
+    /// Points of polyline `e`.
+    pub(crate) fn edge(&self, e: usize) -> &[u32] {
+        &self.edge_points[self.edge_offsets[e] as usize..self.edge_offsets[e + 1] as usize]
+    }
+}
+
+fn group_end(sorted: &[(u64, u32)], start: usize) -> usize {
+    let key = sorted[start].0;
+    let mut j = start + 1;
+    while j < sorted.len() && sorted[j].0 == key {
+        j += 1;
+    }
+    j
+}
+
+/// Maps every position index to the smallest index with bit-identical coordinates, so that
+/// meshes with split vertices (STL, per-face normals) still have connected topology.
+fn weld_identical_positions(positions: &[Vec3]) -> Vec<u32> {
+    let key = |p: &Vec3| {
+        // +0.0 and -0.0 weld together.
+        let canon = |x: f32| if x == 0.0 { 0u32 } else { x.to_bits() };
+        ((canon(p.x) as u128) << 64) | ((canon(p.y) as u128) << 32) | canon(p.z) as u128
+    };
+    let mut order: Vec<u32> = (0..positions.len() as u32).collect();
+    order.sort_unstable_by_key(|&i| (key(&positions[i as usize]), i));
+    let mut weld = vec![0u32; positions.len()];
+    let mut i = 0;
+    while i < order.len() {
+        let k = key(&positions[order[i] as usize]);
+        let canonical = order[i];
+        let mut j = i;
+        while j < order.len() && key(&positions[order[j] as usize]) == k {
+            weld[order[j] as usize] = canonical;
+            j += 1;
+        }
+        i = j;
+    }
+    weld
+}
+
+fn triangle_normal(positions: &[Vec3], t: &[u32; 3]) -> DVec3 {
+    let a = positions[t[0] as usize].as_dvec3();
+    let b = positions[t[1] as usize].as_dvec3();
+    let c = positions[t[2] as usize].as_dvec3();
+    (b - a).cross(c - a).normalize_or_zero()
+}
+
+/// Zero area by indices (after welding) or by coordinates, relative to the longest edge.
+pub(crate) fn is_degenerate_area(a: DVec3, b: DVec3, c: DVec3) -> bool {
+    let cross = (b - a).cross(c - a).length();
+    let longest = (b - a)
+        .length_squared()
+        .max((c - b).length_squared())
+        .max((a - c).length_squared());
+    !(cross > longest * 1e-10)
+}
+
+fn is_degenerate(positions: &[Vec3], weld: &[u32], t: &[u32; 3]) -> bool {
+    let w = [
+        weld[t[0] as usize],
+        weld[t[1] as usize],
+        weld[t[2] as usize],
+    ];
+    if w[0] == w[1] || w[1] == w[2] || w[2] == w[0] {
+        return true;
+    }
+    is_degenerate_area(
+        positions[t[0] as usize].as_dvec3(),
+        positions[t[1] as usize].as_dvec3(),
+        positions[t[2] as usize].as_dvec3(),
+    )
+}
+
+/// Groups coplanar neighbours into faces by region growing from a seed triangle; every member
+/// is compared with the seed's normal, so slowly curving surfaces do not merge by drift.
+fn derive_faces(
+    triangles: &[[u32; 3]],
+    degenerate: &[bool],
+    normals: &[DVec3],
+    half_edges: &[(u64, u32)],
+    coplanar_angle_degrees: f64,
+) -> (Vec<u32>, usize) {
+    let n = triangles.len();
+    let mut neighbours = vec![[NONE; 3]; n];
+    let mut fill = vec![0u8; n];
+    let mut i = 0;
+    while i < half_edges.len() {
+        let j = group_end(half_edges, i);
+        if j - i == 2 {
+            let (t0, t1) = (half_edges[i].1, half_edges[i + 1].1);
+            if !degenerate[t0 as usize] && !degenerate[t1 as usize] {
+                for (a, b) in [(t0, t1), (t1, t0)] {
+                    let slot = &mut fill[a as usize];
+                    if *slot < 3 {
+                        neighbours[a as usize][*slot as usize] = b;
+                        *slot += 1;
+                    }
+                }
+            }
+        }
+        i = j;
+    }
+    let cos_tol = coplanar_angle_degrees.to_radians().cos();
+    let mut faces = vec![NONE; n];
+    let mut next_face = 0u32;
+    let mut queue = Vec::new();
+    for seed in 0..n {
+        if faces[seed] != NONE {
+            continue;
+        }
+        faces[seed] = next_face;
+        if !degenerate[seed] {
+            let seed_normal = normals[seed];
+            queue.clear();
+            queue.push(seed as u32);
+            while let Some(t) = queue.pop() {
+                for &nb in &neighbours[t as usize] {
+                    if nb != NONE
+                        && faces[nb as usize] == NONE
+                        && normals[nb as usize].dot(seed_normal) >= cos_tol
+                    {
+                        faces[nb as usize] = next_face;
+                        queue.push(nb);
+                    }
+                }
+            }
+        }
+        next_face += 1;
+    }
+    (faces, next_face as usize)
+}
+
+/// Welded segments that are feature edges: boundaries, non-manifold edges, edges between
+/// different explicit faces, and edges with a dihedral angle above the feature angle.
+fn feature_segments(
+    half_edges: &[(u64, u32)],
+    degenerate: &[bool],
+    normals: &[DVec3],
+    faces: &[u32],
+    explicit_faces: bool,
+    cos_feature: f64,
+) -> Vec<(u32, u32)> {
+    let mut segments = Vec::new();
+    let mut i = 0;
+    while i < half_edges.len() {
+        let j = group_end(half_edges, i);
+        let key = half_edges[i].0;
+        let live: Vec<u32> = half_edges[i..j]
+            .iter()
+            .map(|e| e.1)
+            .filter(|&t| !degenerate[t as usize])
+            .collect();
+        let feature = match live.len() {
+            0 => false,
+            2 => {
+                let (t0, t1) = (live[0] as usize, live[1] as usize);
+                (explicit_faces && faces[t0] != faces[t1])
+                    || normals[t0].dot(normals[t1]) < cos_feature
+            }
+            _ => true,
+        };
+        if feature {
+            segments.push(((key >> 32) as u32, key as u32));
+        }
+        i = j;
+    }
+    segments
+}
+
+/// Chains feature segments into polylines. Chains break at junctions (degree ≠ 2) and at turns
+/// sharper than the feature angle; the break points are returned as derived vertices.
+fn chain_polylines(
+    positions: &[Vec3],
+    segments: &[(u32, u32)],
+    cos_feature: f64,
+) -> (Vec<u32>, Vec<u32>, Vec<u32>) {
+    let mut offsets = vec![0u32];
+    let mut points = Vec::new();
+    let mut breaks = Vec::new();
+    if segments.is_empty() {
+        return (offsets, points, breaks);
+    }
+    // Compressed adjacency: for each welded vertex, the segments touching it.
+    let mut verts: Vec<u32> = segments.iter().flat_map(|&(a, b)| [a, b]).collect();
+    verts.sort_unstable();
+    verts.dedup();
+    let slot = |v: u32| verts.binary_search(&v).unwrap_or(0);
+    let mut start = vec![0u32; verts.len() + 1];
+    for &(a, b) in segments {
+        start[slot(a) + 1] += 1;
+        start[slot(b) + 1] += 1;
+    }
+    for k in 0..verts.len() {
+        start[k + 1] += start[k];
+    }
+    let mut cursor = start.clone();
+    let mut incident = vec![0u32; segments.len() * 2];
+    for (s, &(a, b)) in segments.iter().enumerate() {
+        for v in [a, b] {
+            let k = slot(v);
+            incident[cursor[k] as usize] = s as u32;
+            cursor[k] += 1;
+        }
+    }
+    let other = |s: usize, v: u32| {
+        if segments[s].0 == v {
+            segments[s].1
+        } else {
+            segments[s].0
+        }
+    };
+    let pos = |v: u32| positions[v as usize].as_dvec3();
+    let is_break: Vec<bool> = (0..verts.len())
+        .map(|k| {
+            let deg = start[k + 1] - start[k];
+            if deg != 2 {
+                return true;
+            }
+            let v = verts[k];
+            let s0 = incident[start[k] as usize] as usize;
+            let s1 = incident[start[k] as usize + 1] as usize;
+            let d0 = (pos(v) - pos(other(s0, v))).normalize_or_zero();
+            let d1 = (pos(other(s1, v)) - pos(v)).normalize_or_zero();
+            d0.dot(d1) < cos_feature
+        })
+        .collect();
+    let mut used = vec![false; segments.len()];
+    let walk =
+        |first_vertex: u32, first_segment: usize, used: &mut Vec<bool>, points: &mut Vec<u32>| {
+            points.push(first_vertex);
+            let mut v = first_vertex;
+            let mut s = first_segment;
+            loop {
+                used[s] = true;
+                let w = other(s, v);
+                points.push(w);
+                let k = slot(w);
+                if is_break[k] || w == first_vertex {
+                    break;
+                }
+                let range = start[k] as usize..start[k + 1] as usize;
+                match incident[range]
+                    .iter()
+                    .map(|&x| x as usize)
+                    .find(|&x| !used[x])
+                {
+                    Some(next) => {
+                        v = w;
+                        s = next;
+                    }
+                    None => break,
+                }
+            }
+        };
+    for k in 0..verts.len() {
+        if !is_break[k] {
+            continue;
+        }
+        breaks.push(verts[k]);
+        for idx in start[k]..start[k + 1] {
+            let s = incident[idx as usize] as usize;
+            if !used[s] {
+                walk(verts[k], s, &mut used, &mut points);
+                offsets.push(points.len() as u32);
+            }
+        }
+    }
+    // What is left are closed loops without break points (circles, smooth outlines).
+    for s in 0..segments.len() {
+        if !used[s] {
+            walk(segments[s].0, s, &mut used, &mut points);
+            offsets.push(points.len() as u32);
+        }
+    }
+    (offsets, points, breaks)
+}

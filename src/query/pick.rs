@@ -1,0 +1,807 @@
+//! Picks around a point: multi-level checks from the object tree down to exact closest points.
+
+use std::cmp::Ordering;
+
+use glam::{DAffine3, DMat3, DVec3};
+
+use super::{
+    EntityFilter, EntityKind, Hit, NO_INDEX, PickRequest, Priority, RegionShape, check_position,
+    compare_hits,
+};
+use crate::bvh::{TraversalCounters, boxes_overlap, ray_box_entry, traverse};
+use crate::error::Result;
+use crate::geom;
+use crate::scene::{ObjectInstance, Snapshot};
+
+/// Reusable buffers for queries, so the query path does not allocate once warmed up.
+#[derive(Debug, Default)]
+pub struct QueryScratch {
+    /// Candidate objects: (squared world box distance, slot).
+    pub(crate) objects: Vec<(f64, u32)>,
+    /// Statistics of the queries run with this scratch.
+    pub counters: TraversalCounters,
+}
+
+/// The query frame: cursor at the origin, axes of the pick cube, world units.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct QueryFrame {
+    pub position: DVec3,
+    /// Query frame to world rotation (identity for an axis-aligned cube or a sphere).
+    pub rotation: DMat3,
+    pub h: f64,
+    pub shape: RegionShape,
+    /// World box of the region.
+    pub world_min: DVec3,
+    pub world_max: DVec3,
+}
+
+impl QueryFrame {
+    pub(crate) fn new(request: &PickRequest, position: DVec3) -> Self {
+        let h = request.pick_distance;
+        let rotation = match request.shape {
+            RegionShape::Cube => DMat3::from_quat(request.orientation.normalize()),
+            RegionShape::Sphere => DMat3::IDENTITY,
+        };
+        let abs = DMat3::from_cols(
+            rotation.x_axis.abs(),
+            rotation.y_axis.abs(),
+            rotation.z_axis.abs(),
+        );
+        let extent = abs * DVec3::splat(h);
+        Self {
+            position,
+            rotation,
+            h,
+            shape: request.shape,
+            world_min: position - extent,
+            world_max: position + extent,
+        }
+    }
+
+    /// Whether a world-space point (given in the query frame) lies in the region.
+    #[inline]
+    fn contains_point(&self, q: DVec3, distance: f64) -> bool {
+        match self.shape {
+            RegionShape::Cube => geom::cube_contains_point(self.h, q),
+            RegionShape::Sphere => distance <= self.h,
+        }
+    }
+
+    #[inline]
+    fn meets_segment(&self, a: DVec3, b: DVec3, distance: f64) -> bool {
+        match self.shape {
+            RegionShape::Cube => {
+                distance <= self.h
+                    || (distance <= self.h * 1.7320508075688774
+                        && geom::cube_overlaps_segment(self.h, a, b))
+            }
+            RegionShape::Sphere => distance <= self.h,
+        }
+    }
+
+    #[inline]
+    fn meets_triangle(&self, a: DVec3, b: DVec3, c: DVec3, distance: f64) -> bool {
+        match self.shape {
+            RegionShape::Cube => {
+                distance <= self.h
+                    || (distance <= self.h * 1.7320508075688774
+                        && geom::cube_overlaps_triangle(self.h, a, b, c))
+            }
+            RegionShape::Sphere => distance <= self.h,
+        }
+    }
+
+    /// A query-frame point back in world space.
+    #[inline]
+    pub(crate) fn to_world(&self, q: DVec3) -> DVec3 {
+        self.position + self.rotation * q
+    }
+}
+
+/// One object seen from the query frame.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ObjectFrame<'a> {
+    pub instance: &'a ObjectInstance,
+    /// Mesh storage coordinates to the query frame.
+    pub to_query: DAffine3,
+    /// The cursor in mesh storage coordinates.
+    pub local_position: DVec3,
+    /// Local box enclosing the region's pre-image.
+    pub local_min: DVec3,
+    pub local_max: DVec3,
+    pub scale_sq: f64,
+}
+
+impl<'a> ObjectFrame<'a> {
+    pub(crate) fn new(instance: &'a ObjectInstance, frame: &QueryFrame) -> Self {
+        let inv_rotation = frame.rotation.transpose();
+        let to_query = DAffine3 {
+            matrix3: inv_rotation * instance.to_world.matrix3,
+            translation: inv_rotation * (instance.to_world.translation - frame.position),
+        };
+        let local_position = instance.from_world.transform_point3(frame.position);
+        // Query frame to local: from_world ∘ rotation. Its absolute value bounds the cube.
+        let m = instance.from_world.matrix3 * frame.rotation;
+        let abs = DMat3::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
+        let extent = abs * DVec3::splat(frame.h);
+        // Widen by a relative hair so the f32 storage boxes are compared conservatively.
+        let slack = (local_position.abs() + extent) * 1e-12;
+        Self {
+            instance,
+            to_query,
+            local_position,
+            local_min: local_position - extent - slack,
+            local_max: local_position + extent + slack,
+            scale_sq: instance.min_scale * instance.min_scale,
+        }
+    }
+
+    #[inline]
+    pub(crate) fn vertex(&self, position_index: u32) -> DVec3 {
+        self.to_query
+            .transform_point3(self.instance.mesh.positions[position_index as usize].as_dvec3())
+    }
+
+    /// Lower bound of the squared world distance from the cursor to anything in a local box,
+    /// or infinity when the box misses the region.
+    #[inline]
+    pub(crate) fn region_bound(&self, lo: DVec3, hi: DVec3) -> f64 {
+        if !boxes_overlap(lo, hi, self.local_min, self.local_max) {
+            return f64::INFINITY;
+        }
+        geom::distance_squared_point_aabb(self.local_position, lo, hi) * self.scale_sq
+    }
+
+    /// Lower bound without the region: for unbounded nearest-surface searches.
+    #[inline]
+    fn distance_bound(&self, lo: DVec3, hi: DVec3) -> f64 {
+        geom::distance_squared_point_aabb(self.local_position, lo, hi) * self.scale_sq
+    }
+
+    fn world_normal(&self, triangle_slot: usize) -> DVec3 {
+        let mesh = &self.instance.mesh;
+        let c = mesh.trees.face_corners[triangle_slot];
+        let p = |i: u32| mesh.positions[i as usize].as_dvec3();
+        let n_local = (p(c[1]) - p(c[0])).cross(p(c[2]) - p(c[0]));
+        // Normals transform by the inverse transpose, which keeps "outward" under mirrors.
+        (self.instance.from_world.matrix3.transpose() * n_local).normalize_or_zero()
+    }
+}
+
+/// A candidate during traversal: enough to rank it and to build the hit afterwards.
+#[derive(Clone, Copy, Debug)]
+struct Candidate {
+    hit: Hit,
+    /// Object slot and primitive slot in its tree, to compute the normal at the end.
+    slot: u32,
+    primitive: u32,
+}
+
+/// Builds a hit skeleton for ranking; geometry fields are filled in by the caller.
+fn skeleton(
+    instance: &ObjectInstance,
+    kind: EntityKind,
+    element: u32,
+    triangle: u32,
+    distance: f64,
+    edge_parameter: f64,
+) -> Hit {
+    Hit {
+        kind,
+        object: instance.id,
+        user_data: instance.user_data,
+        mesh: instance.mesh_id,
+        element,
+        triangle,
+        point: DVec3::ZERO,
+        normal: DVec3::ZERO,
+        distance,
+        edge_parameter,
+    }
+}
+
+/// Squared distance used to prune the traversal given the best distance so far. The margin
+/// keeps exact ties (which the ranking may still decide by id) inside the search.
+#[inline]
+fn prune_key(distance: f64) -> f64 {
+    if distance.is_finite() {
+        distance * distance * (1.0 + 1e-9) + f64::MIN_POSITIVE
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// Collects the candidate objects (mask-filtered, exact world box meets the region box),
+/// nearest box first.
+pub(crate) fn candidate_objects(
+    snapshot: &Snapshot,
+    request: &PickRequest,
+    frame: &QueryFrame,
+    scratch: &mut QueryScratch,
+) {
+    scratch.objects.clear();
+    let tree = &snapshot.tree;
+    let mut best = f64::INFINITY;
+    let objects = &mut scratch.objects;
+    traverse(
+        &tree.tree,
+        &mut best,
+        &mut scratch.counters,
+        |lo, hi| {
+            if boxes_overlap(lo, hi, frame.world_min, frame.world_max) {
+                0.0
+            } else {
+                f64::INFINITY
+            }
+        },
+        |first, count, _| {
+            for i in first..first + count {
+                let slot = tree.slots[i];
+                let Some(instance) = snapshot.slot(slot) else {
+                    continue;
+                };
+                if instance.mask & request.object_mask == 0 {
+                    continue;
+                }
+                if !boxes_overlap(
+                    instance.world_min,
+                    instance.world_max,
+                    frame.world_min,
+                    frame.world_max,
+                ) {
+                    continue;
+                }
+                let d = geom::distance_squared_point_aabb(
+                    frame.position,
+                    instance.world_min,
+                    instance.world_max,
+                );
+                objects.push((d, slot));
+            }
+        },
+    );
+    objects.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+}
+
+/// The best candidate of the kinds in `kinds` over the candidate objects, or `None`.
+fn best_of_kinds(
+    snapshot: &Snapshot,
+    request: &PickRequest,
+    frame: &QueryFrame,
+    kinds: &[EntityKind],
+    scratch: &mut QueryScratch,
+) -> Option<Candidate> {
+    let mut best: Option<Candidate> = None;
+    for &(box_distance_sq, slot) in &scratch.objects {
+        let current = best.map_or(f64::INFINITY, |b| prune_key(b.hit.distance));
+        if box_distance_sq > current {
+            break; // objects are sorted by box distance
+        }
+        let instance = snapshot.slot(slot).expect("candidate slots are live");
+        let object = ObjectFrame::new(instance, frame);
+        for &kind in kinds {
+            search_kind(
+                &object,
+                slot,
+                kind,
+                request.priority,
+                frame,
+                &mut best,
+                &mut scratch.counters,
+            );
+        }
+    }
+    best
+}
+
+/// Offers `hit` to `best` under the ranking.
+#[inline]
+fn offer(best: &mut Option<Candidate>, priority: Priority, candidate: Candidate) {
+    let better = match best {
+        None => true,
+        Some(b) => compare_hits(priority, &candidate.hit, &b.hit) == Ordering::Less,
+    };
+    if better {
+        *best = Some(candidate);
+    }
+}
+
+/// Nearest entity of one kind in one object that meets the region, merged into `best`.
+fn search_kind(
+    object: &ObjectFrame<'_>,
+    slot: u32,
+    kind: EntityKind,
+    priority: Priority,
+    frame: &QueryFrame,
+    best: &mut Option<Candidate>,
+    counters: &mut TraversalCounters,
+) {
+    let mesh = &object.instance.mesh;
+    let trees = &mesh.trees;
+    let mut best_key = best.map_or(f64::INFINITY, |b| prune_key(b.hit.distance));
+    // Nearest priority mixes kinds in one ranking: a later kind must still beat the best so
+    // far; topology priority searches one kind at a time, so the same rule applies.
+    match kind {
+        EntityKind::Vertex => traverse(
+            &trees.vertices,
+            &mut best_key,
+            counters,
+            |lo, hi| object.region_bound(lo, hi),
+            |first, count, key| {
+                for i in first..first + count {
+                    let v = trees.vertex_points[i];
+                    let q = object.vertex(v);
+                    let distance = q.length();
+                    if distance * distance > *key || !frame.contains_point(q, distance) {
+                        continue;
+                    }
+                    let mut hit = skeleton(
+                        object.instance,
+                        EntityKind::Vertex,
+                        v,
+                        NO_INDEX,
+                        distance,
+                        -1.0,
+                    );
+                    hit.point = frame.to_world(q);
+                    offer(
+                        best,
+                        priority,
+                        Candidate {
+                            hit,
+                            slot,
+                            primitive: i as u32,
+                        },
+                    );
+                    *key = prune_key(best.expect("just offered").hit.distance);
+                }
+            },
+        ),
+        EntityKind::Edge => traverse(
+            &trees.edges,
+            &mut best_key,
+            counters,
+            |lo, hi| object.region_bound(lo, hi),
+            |first, count, key| {
+                for i in first..first + count {
+                    let s = trees.edge_segments[i];
+                    let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+                    let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
+                    let distance = q.length();
+                    if distance * distance > *key || !frame.meets_segment(a, b, distance) {
+                        continue;
+                    }
+                    let mut hit = skeleton(
+                        object.instance,
+                        EntityKind::Edge,
+                        s.edge,
+                        NO_INDEX,
+                        distance,
+                        s.segment as f64 + t,
+                    );
+                    hit.point = frame.to_world(q);
+                    offer(
+                        best,
+                        priority,
+                        Candidate {
+                            hit,
+                            slot,
+                            primitive: i as u32,
+                        },
+                    );
+                    *key = prune_key(best.expect("just offered").hit.distance);
+                }
+            },
+        ),
+        EntityKind::Face => traverse(
+            &trees.faces,
+            &mut best_key,
+            counters,
+            |lo, hi| object.region_bound(lo, hi),
+            |first, count, key| {
+                for i in first..first + count {
+                    let c = trees.face_corners[i];
+                    let (a, b, cc) = (
+                        object.vertex(c[0]),
+                        object.vertex(c[1]),
+                        object.vertex(c[2]),
+                    );
+                    let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
+                    let distance = q.length();
+                    if distance * distance > *key || !frame.meets_triangle(a, b, cc, distance) {
+                        continue;
+                    }
+                    let triangle = trees.face_triangles[i];
+                    let face = mesh.topology.triangle_faces[triangle as usize];
+                    let mut hit = skeleton(
+                        object.instance,
+                        EntityKind::Face,
+                        face,
+                        triangle,
+                        distance,
+                        -1.0,
+                    );
+                    hit.point = frame.to_world(q);
+                    offer(
+                        best,
+                        priority,
+                        Candidate {
+                            hit,
+                            slot,
+                            primitive: i as u32,
+                        },
+                    );
+                    *key = prune_key(best.expect("just offered").hit.distance);
+                }
+            },
+        ),
+        EntityKind::Interior => {}
+    }
+}
+
+/// Kinds searched in order under each priority, restricted to the filter.
+fn kind_passes(request: &PickRequest) -> ([EntityKind; 3], usize, bool) {
+    let mut kinds = [EntityKind::Vertex; 3];
+    let mut n = 0;
+    for kind in [EntityKind::Vertex, EntityKind::Edge, EntityKind::Face] {
+        if request.filter.contains(kind) {
+            kinds[n] = kind;
+            n += 1;
+        }
+    }
+    (kinds, n, request.priority == Priority::Topology)
+}
+
+fn finish(snapshot: &Snapshot, frame: &QueryFrame, candidate: Candidate) -> Hit {
+    let mut hit = candidate.hit;
+    if hit.kind == EntityKind::Face {
+        let instance = snapshot
+            .slot(candidate.slot)
+            .expect("candidate slots are live");
+        hit.normal = ObjectFrame::new(instance, frame).world_normal(candidate.primitive as usize);
+    }
+    hit
+}
+
+/// Picks around `position` (world space): the winning entity under the request's priority,
+/// or `None` when nothing of the allowed kinds meets the region (and the cursor is not inside
+/// a closed object, when [`EntityFilter::INTERIOR`] is allowed).
+///
+/// # Errors
+/// [`crate::ErrorKind::InvalidArgument`] for a non-finite position or invalid request.
+pub fn pick(
+    snapshot: &Snapshot,
+    request: &PickRequest,
+    position: DVec3,
+    scratch: &mut QueryScratch,
+) -> Result<Option<Hit>> {
+    check_position(position, "pick")?;
+    request.validate()?;
+    let frame = QueryFrame::new(request, position);
+    candidate_objects(snapshot, request, &frame, scratch);
+    if scratch.objects.is_empty() {
+        return Ok(None);
+    }
+    let (kinds, n, one_kind_at_a_time) = kind_passes(request);
+    let found = if one_kind_at_a_time {
+        kinds[..n]
+            .iter()
+            .find_map(|&kind| best_of_kinds(snapshot, request, &frame, &[kind], scratch))
+    } else {
+        best_of_kinds(snapshot, request, &frame, &kinds[..n], scratch)
+    };
+    if let Some(candidate) = found {
+        return Ok(Some(finish(snapshot, &frame, candidate)));
+    }
+    if request.filter.contains(EntityKind::Interior) {
+        let mut inside = Vec::new();
+        interior_hits(snapshot, &frame, scratch, &mut inside);
+        return Ok(inside
+            .into_iter()
+            .min_by(|a, b| compare_hits(request.priority, a, b)));
+    }
+    Ok(None)
+}
+
+/// Every entity of the allowed kinds that meets the region, one hit per entity (the nearest
+/// point of each face and edge), sorted by [`compare_hits`]; when there is none, the closed
+/// objects the cursor is inside (if [`EntityFilter::INTERIOR`] is allowed). Replaces the
+/// contents of `out`.
+///
+/// # Errors
+/// [`crate::ErrorKind::InvalidArgument`] for a non-finite position or invalid request.
+pub fn pick_all(
+    snapshot: &Snapshot,
+    request: &PickRequest,
+    position: DVec3,
+    scratch: &mut QueryScratch,
+    out: &mut Vec<Hit>,
+) -> Result<()> {
+    check_position(position, "pick_all")?;
+    request.validate()?;
+    out.clear();
+    let frame = QueryFrame::new(request, position);
+    candidate_objects(snapshot, request, &frame, scratch);
+    for &(_, slot) in &scratch.objects {
+        let instance = snapshot.slot(slot).expect("candidate slots are live");
+        let object = ObjectFrame::new(instance, &frame);
+        let start = out.len();
+        collect_object(&object, request.filter, &frame, &mut scratch.counters, out);
+        // One hit per entity: keep the best-ranked hit of each (kind, element).
+        out[start..].sort_unstable_by(|a, b| {
+            (a.kind, a.element)
+                .cmp(&(b.kind, b.element))
+                .then(compare_hits(request.priority, a, b))
+        });
+        let mut write = start;
+        for read in start..out.len() {
+            if write == start
+                || (out[write - 1].kind, out[write - 1].element)
+                    != (out[read].kind, out[read].element)
+            {
+                out[write] = out[read];
+                write += 1;
+            }
+        }
+        out.truncate(write);
+    }
+    if out.is_empty() && request.filter.contains(EntityKind::Interior) {
+        interior_hits(snapshot, &frame, scratch, out);
+    }
+    out.sort_unstable_by(|a, b| compare_hits(request.priority, a, b));
+    Ok(())
+}
+
+pub(crate) fn collect_object(
+    object: &ObjectFrame<'_>,
+    filter: EntityFilter,
+    frame: &QueryFrame,
+    counters: &mut TraversalCounters,
+    out: &mut Vec<Hit>,
+) {
+    let mesh = &object.instance.mesh;
+    let trees = &mesh.trees;
+    let sphere_cap = match frame.shape {
+        RegionShape::Sphere => frame.h * frame.h * (1.0 + 1e-9) + f64::MIN_POSITIVE,
+        RegionShape::Cube => 3.0 * frame.h * frame.h * (1.0 + 1e-9) + f64::MIN_POSITIVE,
+    };
+    let bound = |lo: DVec3, hi: DVec3| {
+        let b = object.region_bound(lo, hi);
+        if b > sphere_cap { f64::INFINITY } else { b }
+    };
+    let mut unbounded = f64::INFINITY;
+    if filter.contains(EntityKind::Vertex) {
+        traverse(
+            &trees.vertices,
+            &mut unbounded,
+            counters,
+            bound,
+            |first, count, _| {
+                for i in first..first + count {
+                    let v = trees.vertex_points[i];
+                    let q = object.vertex(v);
+                    let distance = q.length();
+                    if frame.contains_point(q, distance) {
+                        let mut hit = skeleton(
+                            object.instance,
+                            EntityKind::Vertex,
+                            v,
+                            NO_INDEX,
+                            distance,
+                            -1.0,
+                        );
+                        hit.point = frame.to_world(q);
+                        out.push(hit);
+                    }
+                }
+            },
+        );
+    }
+    if filter.contains(EntityKind::Edge) {
+        traverse(
+            &trees.edges,
+            &mut unbounded,
+            counters,
+            bound,
+            |first, count, _| {
+                for i in first..first + count {
+                    let s = trees.edge_segments[i];
+                    let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+                    let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
+                    let distance = q.length();
+                    if frame.meets_segment(a, b, distance) {
+                        let mut hit = skeleton(
+                            object.instance,
+                            EntityKind::Edge,
+                            s.edge,
+                            NO_INDEX,
+                            distance,
+                            s.segment as f64 + t,
+                        );
+                        hit.point = frame.to_world(q);
+                        out.push(hit);
+                    }
+                }
+            },
+        );
+    }
+    if filter.contains(EntityKind::Face) {
+        traverse(
+            &trees.faces,
+            &mut unbounded,
+            counters,
+            bound,
+            |first, count, _| {
+                for i in first..first + count {
+                    let c = trees.face_corners[i];
+                    let (a, b, cc) = (
+                        object.vertex(c[0]),
+                        object.vertex(c[1]),
+                        object.vertex(c[2]),
+                    );
+                    let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
+                    let distance = q.length();
+                    if frame.meets_triangle(a, b, cc, distance) {
+                        let triangle = trees.face_triangles[i];
+                        let face = mesh.topology.triangle_faces[triangle as usize];
+                        let mut hit = skeleton(
+                            object.instance,
+                            EntityKind::Face,
+                            face,
+                            triangle,
+                            distance,
+                            -1.0,
+                        );
+                        hit.point = frame.to_world(q);
+                        hit.normal = object.world_normal(i);
+                        out.push(hit);
+                    }
+                }
+            },
+        );
+    }
+}
+
+/// Fixed directions for the parity test, chosen irrational so that rays through shared edges
+/// and vertices are (measure-zero) unlikely; three votes make a single unlucky ray harmless.
+const INSIDE_DIRECTIONS: [DVec3; 3] = [
+    DVec3::new(
+        0.5773502691896258,
+        0.5773502691896258 * 1.0000000003,
+        0.5773502691896258 * 0.9999999991,
+    ),
+    DVec3::new(
+        -0.3162277660168379,
+        0.8944271909999159,
+        0.3162277660168379 * 1.0000000007,
+    ),
+    DVec3::new(
+        0.2672612419124244,
+        -0.5345224838248488 * 1.0000000011,
+        -0.8017837257372732,
+    ),
+];
+
+/// The parity-test directions (shared with the oracle).
+pub(crate) fn inside_directions() -> [DVec3; 3] {
+    INSIDE_DIRECTIONS
+}
+
+/// Whether the local point is inside the closed mesh: majority of three ray parities.
+pub(crate) fn is_inside(object: &ObjectFrame<'_>, counters: &mut TraversalCounters) -> bool {
+    let mesh = &object.instance.mesh;
+    if !mesh.closed {
+        return false;
+    }
+    let lo = mesh.bounds.min.as_dvec3();
+    let hi = mesh.bounds.max.as_dvec3();
+    if !boxes_overlap(object.local_position, object.local_position, lo, hi) {
+        return false;
+    }
+    let trees = &mesh.trees;
+    let origin = object.local_position;
+    let mut votes = 0;
+    for dir in INSIDE_DIRECTIONS {
+        let inv = dir.recip();
+        let mut crossings = 0u32;
+        let mut unbounded = f64::INFINITY;
+        traverse(
+            &trees.faces,
+            &mut unbounded,
+            counters,
+            |lo, hi| {
+                let t = ray_box_entry(origin, inv, f64::INFINITY, lo, hi);
+                if t.is_finite() { 0.0 } else { f64::INFINITY }
+            },
+            |first, count, _| {
+                for i in first..first + count {
+                    let c = trees.face_corners[i];
+                    let p = |k: u32| mesh.positions[k as usize].as_dvec3();
+                    if let Some(t) = geom::ray_triangle(
+                        origin,
+                        dir,
+                        p(c[0]),
+                        p(c[1]),
+                        p(c[2]),
+                        0.0,
+                        f64::INFINITY,
+                    ) {
+                        if t > 0.0 {
+                            crossings += 1;
+                        }
+                    }
+                }
+            },
+        );
+        votes += crossings % 2;
+    }
+    votes >= 2
+}
+
+/// Interior hits for every candidate object that contains the cursor: the nearest surface
+/// point (unbounded search) as point, its face as element, the depth as distance.
+fn interior_hits(
+    snapshot: &Snapshot,
+    frame: &QueryFrame,
+    scratch: &mut QueryScratch,
+    out: &mut Vec<Hit>,
+) {
+    for &(box_distance_sq, slot) in &scratch.objects {
+        if box_distance_sq > 0.0 {
+            continue; // the cursor is outside this object's box
+        }
+        let instance = snapshot.slot(slot).expect("candidate slots are live");
+        let object = ObjectFrame::new(instance, frame);
+        if !is_inside(&object, &mut scratch.counters) {
+            continue;
+        }
+        let trees = &instance.mesh.trees;
+        let mut best: Option<(f64, usize, DVec3)> = None;
+        let mut key = f64::INFINITY;
+        traverse(
+            &trees.faces,
+            &mut key,
+            &mut scratch.counters,
+            |lo, hi| object.distance_bound(lo, hi),
+            |first, count, key| {
+                for i in first..first + count {
+                    let c = trees.face_corners[i];
+                    let (a, b, cc) = (
+                        object.vertex(c[0]),
+                        object.vertex(c[1]),
+                        object.vertex(c[2]),
+                    );
+                    let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
+                    let distance = q.length();
+                    let triangle = trees.face_triangles[i];
+                    let better = match best {
+                        None => true,
+                        Some((d, slot_i, _)) => {
+                            distance < d
+                                || (distance == d && triangle < trees.face_triangles[slot_i])
+                        }
+                    };
+                    if better {
+                        best = Some((distance, i, q));
+                        *key = prune_key(distance);
+                    }
+                }
+            },
+        );
+        if let Some((distance, i, q)) = best {
+            let triangle = trees.face_triangles[i];
+            let face = instance.mesh.topology.triangle_faces[triangle as usize];
+            let mut hit = skeleton(
+                instance,
+                EntityKind::Interior,
+                face,
+                triangle,
+                distance,
+                -1.0,
+            );
+            hit.point = frame.to_world(q);
+            hit.normal = object.world_normal(i);
+            out.push(hit);
+        }
+    }
+}
