@@ -27,9 +27,9 @@ pub struct CursorStats {
 /// A cursor: pick settings plus reusable buffers and statistics.
 #[derive(Debug)]
 pub struct Cursor {
-    request: PickRequest,
-    scratch: QueryScratch,
-    stats: CursorStats,
+    pub(crate) request: PickRequest,
+    pub(crate) scratch: QueryScratch,
+    pub(crate) stats: CursorStats,
 }
 
 impl Cursor {
