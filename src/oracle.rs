@@ -12,17 +12,10 @@ use glam::DVec3;
 use crate::error::Result;
 use crate::geom;
 use crate::query::{
-    EntityKind, Hit, NO_INDEX, ObjectFrame, PickRequest, Priority, QueryFrame, Ray, RegionShape,
-    check_position, compare_hits,
+    EntityKind, Hit, NO_INDEX, ObjectFrame, PickRequest, Priority, QueryFrame, Ray, check_position,
+    compare_hits,
 };
 use crate::scene::{ObjectInstance, Snapshot};
-
-fn meets(frame: &QueryFrame, distance: f64, cube_test: impl FnOnce() -> bool) -> bool {
-    match frame.shape {
-        RegionShape::Sphere => distance <= frame.h,
-        RegionShape::Cube => distance <= frame.h || cube_test(),
-    }
-}
 
 fn base_hit(
     instance: &ObjectInstance,
@@ -75,11 +68,7 @@ pub fn pick_all(snapshot: &Snapshot, request: &PickRequest, position: DVec3) -> 
             for &v in &mesh.topology.vertices {
                 let q = object.vertex(v);
                 let distance = q.length();
-                let inside = match frame.shape {
-                    RegionShape::Sphere => distance <= frame.h,
-                    RegionShape::Cube => geom::cube_contains_point(frame.h, q),
-                };
-                if inside {
+                if frame.contains_point(q, distance) {
                     hits.push(base_hit(
                         instance,
                         EntityKind::Vertex,
@@ -98,9 +87,7 @@ pub fn pick_all(snapshot: &Snapshot, request: &PickRequest, position: DVec3) -> 
                     let (a, b) = (object.vertex(w[0]), object.vertex(w[1]));
                     let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
                     let distance = q.length();
-                    if meets(&frame, distance, || {
-                        geom::cube_overlaps_segment(frame.h, a, b)
-                    }) {
+                    if frame.meets_segment(a, b, distance) {
                         hits.push(base_hit(
                             instance,
                             EntityKind::Edge,
@@ -123,9 +110,7 @@ pub fn pick_all(snapshot: &Snapshot, request: &PickRequest, position: DVec3) -> 
                 );
                 let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
                 let distance = q.length();
-                if meets(&frame, distance, || {
-                    geom::cube_overlaps_triangle(frame.h, a, b, cc)
-                }) {
+                if frame.meets_triangle(a, b, cc, distance) {
                     let triangle = trees.face_triangles[i];
                     let face = mesh.topology.triangle_faces[triangle as usize];
                     let mut hit = base_hit(
@@ -233,17 +218,18 @@ pub fn pick_ray(snapshot: &Snapshot, request: &PickRequest, ray: &Ray) -> Result
     request.validate()?;
     let dir = ray.direction.normalize();
     let t_max = ray.max_distance;
-    let mut best: Option<(f64, crate::scene::ObjectId)> = None;
+    let mut best: Option<(f64, crate::scene::ObjectId, u32, usize)> = None;
     for instance in snapshot.objects() {
         if instance.mask() & request.object_mask == 0 {
             continue;
         }
-        let local_origin = instance.from_world.transform_point3(ray.origin);
+        let local_origin =
+            instance.from_world.matrix3 * (ray.origin - instance.to_world.translation);
         let local_dir = instance.from_world.transform_vector3(dir);
         let mesh = &instance.mesh;
         let p = |k: u32| mesh.positions[k as usize].as_dvec3();
-        for c in &mesh.trees.face_corners {
-            if let Some(t) = geom::ray_triangle(
+        for (i, c) in mesh.trees.face_corners.iter().enumerate() {
+            let hit = geom::ray_triangle(
                 local_origin,
                 local_dir,
                 p(c[0]),
@@ -251,15 +237,36 @@ pub fn pick_ray(snapshot: &Snapshot, request: &PickRequest, ray: &Ray) -> Result
                 p(c[2]),
                 0.0,
                 t_max,
-            ) {
-                if best.is_none_or(|(bt, id)| t < bt || (t == bt && instance.id() < id)) {
-                    best = Some((t, instance.id()));
+            );
+            if let Some(t) = hit {
+                let triangle = mesh.trees.face_triangles[i];
+                let key = (instance.id(), triangle);
+                if best.is_none_or(|(bt, id, tri, _)| t < bt || (t == bt && key < (id, tri))) {
+                    best = Some((t, instance.id(), triangle, i));
                 }
             }
         }
     }
-    if let Some((t, _)) = best {
-        return pick(snapshot, request, ray.origin + dir * t);
+    if let Some((t, id, _, slot)) = best {
+        let position = ray.origin + dir * t;
+        let found = pick(snapshot, request, position)?;
+        if found.is_none() && request.filter.contains(EntityKind::Face) {
+            let instance = snapshot.object(id).expect("hit object is live");
+            let triangle = instance.mesh.trees.face_triangles[slot];
+            let face = instance.mesh.topology.triangle_faces[triangle as usize];
+            let mut hit = base_hit(
+                instance,
+                EntityKind::Face,
+                face,
+                triangle,
+                0.0,
+                -1.0,
+                position,
+            );
+            hit.normal = face_normal(instance, instance.mesh.trees.face_corners[slot]);
+            return Ok(Some(hit));
+        }
+        return Ok(found);
     }
     let want_vertex = request.filter.contains(EntityKind::Vertex);
     let want_edge = request.filter.contains(EntityKind::Edge);

@@ -60,15 +60,17 @@ impl QueryFrame {
 
     /// Whether a world-space point (given in the query frame) lies in the region.
     #[inline]
-    fn contains_point(&self, q: DVec3, distance: f64) -> bool {
+    pub(crate) fn contains_point(&self, q: DVec3, distance: f64) -> bool {
         match self.shape {
             RegionShape::Cube => geom::cube_contains_point(self.h, q),
             RegionShape::Sphere => distance <= self.h,
         }
     }
 
+    /// Whether a segment (query frame) meets the region; `distance` is its distance from the
+    /// cursor. The one membership predicate, shared with the oracle.
     #[inline]
-    fn meets_segment(&self, a: DVec3, b: DVec3, distance: f64) -> bool {
+    pub(crate) fn meets_segment(&self, a: DVec3, b: DVec3, distance: f64) -> bool {
         match self.shape {
             RegionShape::Cube => {
                 distance <= self.h
@@ -79,8 +81,9 @@ impl QueryFrame {
         }
     }
 
+    /// Whether a triangle (query frame) meets the region; shared with the oracle.
     #[inline]
-    fn meets_triangle(&self, a: DVec3, b: DVec3, c: DVec3, distance: f64) -> bool {
+    pub(crate) fn meets_triangle(&self, a: DVec3, b: DVec3, c: DVec3, distance: f64) -> bool {
         match self.shape {
             RegionShape::Cube => {
                 distance <= self.h
@@ -110,6 +113,8 @@ pub(crate) struct ObjectFrame<'a> {
     pub local_min: DVec3,
     pub local_max: DVec3,
     pub scale_sq: f64,
+    /// Local-space rounding allowance added to every node box.
+    pub slack: f64,
 }
 
 impl<'a> ObjectFrame<'a> {
@@ -119,13 +124,26 @@ impl<'a> ObjectFrame<'a> {
             matrix3: inv_rotation * instance.to_world.matrix3,
             translation: inv_rotation * (instance.to_world.translation - frame.position),
         };
-        let local_position = instance.from_world.transform_point3(frame.position);
+        // Subtract in world space first: far from the origin (1e7 and beyond) this keeps the
+        // local cursor accurate to the object's own scale, not to the world's.
+        let local_position =
+            instance.from_world.matrix3 * (frame.position - instance.to_world.translation);
         // Query frame to local: from_world ∘ rotation. Its absolute value bounds the cube.
         let m = instance.from_world.matrix3 * frame.rotation;
         let abs = DMat3::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
         let extent = abs * DVec3::splat(frame.h);
-        // Widen by a relative hair so the f32 storage boxes are compared conservatively.
-        let slack = (local_position.abs() + extent) * 1e-12;
+        // Rounding in `local_position` and in the query-frame vertices is far below this
+        // slack; widening every box by it keeps culling and pruning conservative, so exact
+        // ties are never pruned.
+        let mesh_extent = instance
+            .mesh
+            .bounds
+            .min
+            .abs()
+            .max(instance.mesh.bounds.max.abs())
+            .max_element() as f64;
+        let slack = 1e-11
+            * (local_position.abs().max_element() + extent.max_element() + mesh_extent.max(0.0));
         Self {
             instance,
             to_query,
@@ -133,6 +151,7 @@ impl<'a> ObjectFrame<'a> {
             local_min: local_position - extent - slack,
             local_max: local_position + extent + slack,
             scale_sq: instance.min_scale * instance.min_scale,
+            slack,
         }
     }
 
@@ -149,13 +168,14 @@ impl<'a> ObjectFrame<'a> {
         if !boxes_overlap(lo, hi, self.local_min, self.local_max) {
             return f64::INFINITY;
         }
-        geom::distance_squared_point_aabb(self.local_position, lo, hi) * self.scale_sq
+        self.distance_bound(lo, hi)
     }
 
     /// Lower bound without the region: for unbounded nearest-surface searches.
     #[inline]
-    fn distance_bound(&self, lo: DVec3, hi: DVec3) -> f64 {
-        geom::distance_squared_point_aabb(self.local_position, lo, hi) * self.scale_sq
+    pub(crate) fn distance_bound(&self, lo: DVec3, hi: DVec3) -> f64 {
+        geom::distance_squared_point_aabb(self.local_position, lo - self.slack, hi + self.slack)
+            * self.scale_sq
     }
 
     fn world_normal(&self, triangle_slot: usize) -> DVec3 {

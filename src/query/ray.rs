@@ -86,7 +86,7 @@ pub(crate) fn object_surface_hit(
     t_max: f64,
     counters: &mut TraversalCounters,
 ) -> Option<(f64, u32)> {
-    let local_origin = instance.from_world.transform_point3(origin);
+    let local_origin = instance.from_world.matrix3 * (origin - instance.to_world.translation);
     let local_dir = instance.from_world.transform_vector3(dir);
     let inv = local_dir.recip();
     let mesh = &instance.mesh;
@@ -152,9 +152,36 @@ pub fn pick_ray(
     {
         let (dir, _) = normalized(ray);
         let position = ray.origin + dir * hit.t;
-        return pick(snapshot, request, position, scratch);
+        let found = pick(snapshot, request, position, scratch)?;
+        // The face the ray met is always a candidate, even when rounding puts the hit point a
+        // hair outside a region of zero size.
+        if found.is_none() && request.filter.contains(EntityKind::Face) {
+            return Ok(Some(surface_hit_as_face(snapshot, &hit, position)));
+        }
+        return Ok(found);
     }
     Ok(near_ray(snapshot, request, ray, &mut scratch.counters))
+}
+
+fn surface_hit_as_face(snapshot: &Snapshot, hit: &SurfaceHit, position: DVec3) -> Hit {
+    let instance = snapshot.slot(hit.slot).expect("hit slots are live");
+    let trees = &instance.mesh.trees;
+    let triangle = trees.face_triangles[hit.primitive as usize];
+    let c = trees.face_corners[hit.primitive as usize];
+    let p = |i: u32| instance.mesh.positions[i as usize].as_dvec3();
+    let n_local = (p(c[1]) - p(c[0])).cross(p(c[2]) - p(c[0]));
+    Hit {
+        kind: EntityKind::Face,
+        object: instance.id,
+        user_data: instance.user_data,
+        mesh: instance.mesh_id,
+        element: instance.mesh.topology.triangle_faces[triangle as usize],
+        triangle,
+        point: position,
+        normal: (instance.from_world.matrix3.transpose() * n_local).normalize_or_zero(),
+        distance: 0.0,
+        edge_parameter: -1.0,
+    }
 }
 
 /// Vertices and edges within the pick distance of a ray that met no surface.
@@ -235,7 +262,7 @@ pub(crate) fn object_near_ray(
     let mesh = &instance.mesh;
     let trees = &mesh.trees;
     let to_frame = ray_frame(instance, origin);
-    let local_origin = instance.from_world.transform_point3(origin);
+    let local_origin = instance.from_world.matrix3 * (origin - instance.to_world.translation);
     let local_dir = instance.from_world.transform_vector3(dir);
     let inv = local_dir.recip();
     // The world capsule of radius h maps to a local ellipsoidal tube; its box half-extent along
