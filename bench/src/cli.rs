@@ -1,0 +1,105 @@
+//! Command-line options shared by the scenarios.
+
+use std::path::PathBuf;
+
+/// Options after the scenario name.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Options {
+    /// Fewer queries and sizes: a smoke run.
+    pub quick: bool,
+    /// Where to write the JSON records.
+    pub json: Option<PathBuf>,
+    /// Mesh sizes in triangles (overrides the scenario's default list).
+    pub sizes: Option<Vec<usize>>,
+    /// Queries per stream (overrides the scenario's default).
+    pub queries: Option<usize>,
+}
+
+/// Options help text.
+pub const OPTIONS_HELP: &str = "\
+  --quick            fewer queries and sizes (a smoke run, well under a minute)
+  --json FILE        also write the results as a JSON array of records to FILE
+  --sizes LIST       comma-separated triangle counts, e.g. 10k,100k,1M,4M
+  --queries N        queries per stream";
+
+/// Parses `10k`, `1M`, `4m`, `250000`, `1.5M` as a count.
+pub fn parse_count(text: &str) -> Result<usize, String> {
+    let t = text.trim();
+    let (number, factor) = match t.chars().last() {
+        Some('k' | 'K') => (&t[..t.len() - 1], 1e3),
+        Some('m' | 'M') => (&t[..t.len() - 1], 1e6),
+        _ => (t, 1.0),
+    };
+    let value: f64 = number
+        .parse()
+        .map_err(|_| format!("`{text}` is not a count (examples: 10k, 1M, 250000)"))?;
+    let count = value * factor;
+    if !(1.0..=1e10).contains(&count) {
+        return Err(format!("`{text}` is out of range"));
+    }
+    Ok(count.round() as usize)
+}
+
+/// Parses the options that follow a scenario name.
+pub fn parse(args: &[String]) -> Result<Options, String> {
+    let mut options = Options::default();
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        let mut value = |name: &str| {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{name} needs a value"))
+        };
+        match arg.as_str() {
+            "--quick" => options.quick = true,
+            "--json" => options.json = Some(PathBuf::from(value("--json")?)),
+            "--sizes" => {
+                let list = value("--sizes")?;
+                let sizes = list
+                    .split(',')
+                    .filter(|s| !s.trim().is_empty())
+                    .map(parse_count)
+                    .collect::<Result<Vec<_>, _>>()?;
+                if sizes.is_empty() {
+                    return Err("--sizes needs at least one size".into());
+                }
+                options.sizes = Some(sizes);
+            }
+            "--queries" => options.queries = Some(parse_count(&value("--queries")?)?),
+            other => return Err(format!("unknown option `{other}`")),
+        }
+    }
+    Ok(options)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn strings(args: &[&str]) -> Vec<String> {
+        args.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn counts() {
+        assert_eq!(parse_count("10k"), Ok(10_000));
+        assert_eq!(parse_count("1M"), Ok(1_000_000));
+        assert_eq!(parse_count("1.5m"), Ok(1_500_000));
+        assert_eq!(parse_count("250000"), Ok(250_000));
+        assert!(parse_count("x").is_err());
+        assert!(parse_count("0").is_err());
+    }
+
+    #[test]
+    fn options() {
+        let o = parse(&strings(&[
+            "--quick", "--json", "a.json", "--sizes", "10k,1M",
+        ]))
+        .unwrap();
+        assert!(o.quick);
+        assert_eq!(o.json, Some(PathBuf::from("a.json")));
+        assert_eq!(o.sizes, Some(vec![10_000, 1_000_000]));
+        assert!(parse(&strings(&["--json"])).is_err());
+        assert!(parse(&strings(&["--bogus"])).is_err());
+    }
+}

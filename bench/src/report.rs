@@ -1,0 +1,181 @@
+//! Result records: a plain-text table for people and a JSON array for tools.
+//!
+//! Every record has exactly the keys `scenario`, `system`, `triangles`, `pick_distance`,
+//! `mean_us`, `p50_us`, `p99_us`, `build_ms`, `bytes_per_triangle`, `mismatches`. A value that
+//! does not apply (the naive scan has no exact results to check) is `null` in JSON and `-` in
+//! the table.
+
+use std::fmt::Write as _;
+use std::io;
+use std::path::Path;
+
+/// One measured (scenario, system, size) cell.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Record {
+    /// Query stream / workload, e.g. `near_surface`.
+    pub scenario: String,
+    /// `pickcube` or `naive`.
+    pub system: String,
+    /// Triangles in the scene.
+    pub triangles: usize,
+    /// Pick distance (world units).
+    pub pick_distance: f64,
+    /// Mean per query (batch wall time / count), µs.
+    pub mean_us: f64,
+    /// Median per query, µs.
+    pub p50_us: f64,
+    /// 99th percentile per query, µs.
+    pub p99_us: f64,
+    /// Scene build time (add_mesh + add_object + commit), ms.
+    pub build_ms: f64,
+    /// Bytes the library holds per triangle.
+    pub bytes_per_triangle: f64,
+    /// Results that differ from the brute-force oracle.
+    pub mismatches: Option<usize>,
+    /// Queries compared with the oracle (table only).
+    pub checked: Option<usize>,
+}
+
+/// The table, one line per record.
+pub fn table(records: &[Record]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{:<13} {:<8} {:>10} {:>9} {:>9} {:>9} {:>10} {:>9} {:>11}",
+        "scenario",
+        "system",
+        "triangles",
+        "mean µs",
+        "p50 µs",
+        "p99 µs",
+        "build ms",
+        "bytes/tri",
+        "mismatches"
+    );
+    for r in records {
+        let mismatches = match (r.mismatches, r.checked) {
+            (Some(m), Some(c)) => format!("{m}/{c}"),
+            (Some(m), None) => m.to_string(),
+            _ => "-".to_string(),
+        };
+        let _ = writeln!(
+            out,
+            "{:<13} {:<8} {:>10} {:>9.3} {:>9.3} {:>9.3} {:>10.1} {:>9.1} {:>11}",
+            r.scenario,
+            r.system,
+            r.triangles,
+            r.mean_us,
+            r.p50_us,
+            r.p99_us,
+            r.build_ms,
+            r.bytes_per_triangle,
+            mismatches
+        );
+    }
+    out
+}
+
+fn json_string(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if (c as u32) < 0x20 => {
+                let _ = write!(out, "\\u{:04x}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+fn json_number(x: f64) -> String {
+    if x.is_finite() {
+        // Shortest representation that reads back to the same f64.
+        let s = format!("{x:?}");
+        s.strip_suffix(".0").map(str::to_string).unwrap_or(s)
+    } else {
+        "null".to_string()
+    }
+}
+
+/// The records as a JSON array, one record per line.
+pub fn json(records: &[Record]) -> String {
+    let mut out = String::from("[\n");
+    for (i, r) in records.iter().enumerate() {
+        let mismatches = r
+            .mismatches
+            .map_or_else(|| "null".to_string(), |m| m.to_string());
+        let _ = write!(
+            out,
+            "  {{\"scenario\": {}, \"system\": {}, \"triangles\": {}, \"pick_distance\": {}, \
+             \"mean_us\": {}, \"p50_us\": {}, \"p99_us\": {}, \"build_ms\": {}, \
+             \"bytes_per_triangle\": {}, \"mismatches\": {}}}",
+            json_string(&r.scenario),
+            json_string(&r.system),
+            r.triangles,
+            json_number(r.pick_distance),
+            json_number(r.mean_us),
+            json_number(r.p50_us),
+            json_number(r.p99_us),
+            json_number(r.build_ms),
+            json_number(r.bytes_per_triangle),
+            mismatches
+        );
+        out.push_str(if i + 1 < records.len() { ",\n" } else { "\n" });
+    }
+    out.push_str("]\n");
+    out
+}
+
+/// Writes [`json`] to `path`.
+pub fn write_json(path: &Path, records: &[Record]) -> io::Result<()> {
+    std::fs::write(path, json(records))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record() -> Record {
+        Record {
+            scenario: "near_surface".into(),
+            system: "pickcube".into(),
+            triangles: 10_000,
+            pick_distance: 0.0204,
+            mean_us: 1.5,
+            p50_us: 1.25,
+            p99_us: 4.0,
+            build_ms: 3.0,
+            bytes_per_triangle: 42.5,
+            mismatches: Some(0),
+            checked: Some(10),
+        }
+    }
+
+    #[test]
+    fn json_has_exactly_the_keys() {
+        let mut naive = record();
+        naive.system = "naive".into();
+        naive.mismatches = None;
+        let text = json(&[record(), naive]);
+        assert_eq!(
+            text,
+            "[\n  {\"scenario\": \"near_surface\", \"system\": \"pickcube\", \"triangles\": 10000, \
+             \"pick_distance\": 0.0204, \"mean_us\": 1.5, \"p50_us\": 1.25, \"p99_us\": 4, \
+             \"build_ms\": 3, \"bytes_per_triangle\": 42.5, \"mismatches\": 0},\n  \
+             {\"scenario\": \"near_surface\", \"system\": \"naive\", \"triangles\": 10000, \
+             \"pick_distance\": 0.0204, \"mean_us\": 1.5, \"p50_us\": 1.25, \"p99_us\": 4, \
+             \"build_ms\": 3, \"bytes_per_triangle\": 42.5, \"mismatches\": null}\n]\n"
+        );
+    }
+
+    #[test]
+    fn json_numbers() {
+        assert_eq!(json_number(1e-7), "1e-7");
+        assert_eq!(json_number(f64::NAN), "null");
+        assert_eq!(json_string("a\"b\\c\n"), "\"a\\\"b\\\\c\\u000a\"");
+    }
+}

@@ -1,0 +1,78 @@
+//! Per-query timing and its statistics.
+//!
+//! Each query is timed on its own with [`Instant`] (so p50 and p99 include the clock's own
+//! overhead of a few tens of nanoseconds); the mean is the wall time of the whole batch divided
+//! by the number of queries.
+
+use std::time::{Duration, Instant};
+
+/// Latency statistics of one batch, in microseconds.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LatencyStats {
+    /// Queries in the batch.
+    pub count: usize,
+    /// Batch wall time / count.
+    pub mean_us: f64,
+    /// Median of the per-query times.
+    pub p50_us: f64,
+    /// 99th percentile (nearest rank) of the per-query times.
+    pub p99_us: f64,
+    /// Slowest query.
+    pub max_us: f64,
+}
+
+/// Runs `query` on every item, timing each one and the whole batch.
+pub fn time_each<T>(items: &[T], mut query: impl FnMut(&T)) -> LatencyStats {
+    let mut each = Vec::with_capacity(items.len());
+    let batch = Instant::now();
+    for item in items {
+        let start = Instant::now();
+        query(item);
+        each.push(start.elapsed());
+    }
+    let total = batch.elapsed();
+    summarize(total, &mut each)
+}
+
+/// Statistics from a batch's wall time and its per-query times (sorted in place).
+pub fn summarize(total: Duration, each: &mut [Duration]) -> LatencyStats {
+    if each.is_empty() {
+        return LatencyStats::default();
+    }
+    each.sort_unstable();
+    let us = |d: Duration| d.as_secs_f64() * 1e6;
+    LatencyStats {
+        count: each.len(),
+        mean_us: us(total) / each.len() as f64,
+        p50_us: us(percentile(each, 0.50)),
+        p99_us: us(percentile(each, 0.99)),
+        max_us: us(*each.last().expect("non-empty")),
+    }
+}
+
+/// Nearest-rank percentile of sorted values.
+pub fn percentile<T: Copy>(sorted: &[T], p: f64) -> T {
+    let rank = (p * sorted.len() as f64).ceil() as usize;
+    sorted[rank.clamp(1, sorted.len()) - 1]
+}
+
+/// Runs `f` once and returns its result and wall time in milliseconds.
+pub fn time_ms<R>(f: impl FnOnce() -> R) -> (R, f64) {
+    let start = Instant::now();
+    let result = f();
+    (result, start.elapsed().as_secs_f64() * 1e3)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nearest_rank() {
+        let v: Vec<u32> = (1..=100).collect();
+        assert_eq!(percentile(&v, 0.5), 50);
+        assert_eq!(percentile(&v, 0.99), 99);
+        assert_eq!(percentile(&v, 1.0), 100);
+        assert_eq!(percentile(&[7], 0.99), 7);
+    }
+}
