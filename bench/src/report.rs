@@ -101,6 +101,21 @@ fn json_number(x: f64) -> String {
     }
 }
 
+/// `x` with at most `decimals` decimals (times are whole nanoseconds, so 3 decimals of a
+/// microsecond lose nothing), trailing zeros removed.
+fn json_fixed(x: f64, decimals: usize) -> String {
+    if !x.is_finite() {
+        return "null".to_string();
+    }
+    let s = format!("{x:.decimals$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" { "0".to_string() } else { s }
+}
+
 /// The records as a JSON array, one record per line.
 pub fn json(records: &[Record]) -> String {
     let mut out = String::from("[\n");
@@ -117,11 +132,11 @@ pub fn json(records: &[Record]) -> String {
             json_string(&r.system),
             r.triangles,
             json_number(r.pick_distance),
-            json_number(r.mean_us),
-            json_number(r.p50_us),
-            json_number(r.p99_us),
-            json_number(r.build_ms),
-            json_number(r.bytes_per_triangle),
+            json_fixed(r.mean_us, 3),
+            json_fixed(r.p50_us, 3),
+            json_fixed(r.p99_us, 3),
+            json_fixed(r.build_ms, 3),
+            json_fixed(r.bytes_per_triangle, 3),
             mismatches
         );
         out.push_str(if i + 1 < records.len() { ",\n" } else { "\n" });
@@ -176,6 +191,10 @@ mod tests {
     fn json_numbers() {
         assert_eq!(json_number(1e-7), "1e-7");
         assert_eq!(json_number(f64::NAN), "null");
+        assert_eq!(json_fixed(0.6799999999999999, 3), "0.68");
+        assert_eq!(json_fixed(94.0464, 3), "94.046");
+        assert_eq!(json_fixed(3.0, 3), "3");
+        assert_eq!(json_fixed(-0.0001, 3), "0");
         assert_eq!(json_string("a\"b\\c\n"), "\"a\\\"b\\\\c\\u000a\"");
     }
 }
