@@ -118,6 +118,16 @@ fn aabb_of(points: &[Vec3]) -> Aabb {
 }
 
 impl EntityTrees {
+    /// The tree of one entity kind (`None` for the interior, which has no tree of its own).
+    pub(crate) fn tree(&self, kind: crate::query::EntityKind) -> Option<&Tree> {
+        match kind {
+            crate::query::EntityKind::Vertex => Some(&self.vertices),
+            crate::query::EntityKind::Edge => Some(&self.edges),
+            crate::query::EntityKind::Face => Some(&self.faces),
+            crate::query::EntityKind::Interior => None,
+        }
+    }
+
     pub(crate) fn build(positions: &[Vec3], triangles: &[[u32; 3]], topology: &Topology) -> Self {
         let p = |i: u32| positions[i as usize];
 

@@ -178,7 +178,7 @@ impl<'a> ObjectFrame<'a> {
             * self.scale_sq
     }
 
-    fn world_normal(&self, triangle_slot: usize) -> DVec3 {
+    pub(crate) fn world_normal(&self, triangle_slot: usize) -> DVec3 {
         let mesh = &self.instance.mesh;
         let c = mesh.trees.face_corners[triangle_slot];
         let p = |i: u32| mesh.positions[i as usize].as_dvec3();
@@ -336,126 +336,77 @@ fn search_kind(
     best: &mut Option<Candidate>,
     counters: &mut TraversalCounters,
 ) {
-    let mesh = &object.instance.mesh;
-    let trees = &mesh.trees;
+    let Some(tree) = object.instance.mesh.trees.tree(kind) else {
+        return;
+    };
     let mut best_key = best.map_or(f64::INFINITY, |b| prune_key(b.hit.distance));
     // Nearest priority mixes kinds in one ranking: a later kind must still beat the best so
     // far; topology priority searches one kind at a time, so the same rule applies.
-    match kind {
-        EntityKind::Vertex => traverse(
-            &trees.vertices,
-            &mut best_key,
-            counters,
-            |lo, hi| object.region_bound(lo, hi),
-            |first, count, key| {
-                for i in first..first + count {
-                    let v = trees.vertex_points[i];
-                    let q = object.vertex(v);
-                    let distance = q.length();
-                    if distance * distance > *key || !frame.contains_point(q, distance) {
-                        continue;
-                    }
-                    let mut hit = skeleton(
-                        object.instance,
-                        EntityKind::Vertex,
-                        v,
-                        NO_INDEX,
-                        distance,
-                        -1.0,
-                    );
-                    hit.point = frame.to_world(q);
-                    offer(
-                        best,
-                        priority,
-                        Candidate {
-                            hit,
-                            slot,
-                            primitive: i as u32,
-                        },
-                    );
+    traverse(
+        tree,
+        &mut best_key,
+        counters,
+        |lo, hi| object.region_bound(lo, hi),
+        |first, count, key| {
+            for i in first..first + count {
+                if let Some(hit) = object.primitive(frame, kind, i, *key, true) {
+                    offer(best, priority, Candidate { hit, slot, primitive: i as u32 });
                     *key = prune_key(best.expect("just offered").hit.distance);
                 }
-            },
-        ),
-        EntityKind::Edge => traverse(
-            &trees.edges,
-            &mut best_key,
-            counters,
-            |lo, hi| object.region_bound(lo, hi),
-            |first, count, key| {
-                for i in first..first + count {
-                    let s = trees.edge_segments[i];
-                    let (a, b) = (object.vertex(s.a), object.vertex(s.b));
-                    let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
-                    let distance = q.length();
-                    if distance * distance > *key || !frame.meets_segment(a, b, distance) {
-                        continue;
-                    }
-                    let mut hit = skeleton(
-                        object.instance,
-                        EntityKind::Edge,
-                        s.edge,
-                        NO_INDEX,
-                        distance,
-                        s.segment as f64 + t,
-                    );
-                    hit.point = frame.to_world(q);
-                    offer(
-                        best,
-                        priority,
-                        Candidate {
-                            hit,
-                            slot,
-                            primitive: i as u32,
-                        },
-                    );
-                    *key = prune_key(best.expect("just offered").hit.distance);
+            }
+        },
+    );
+}
+
+impl ObjectFrame<'_> {
+    /// Exact evaluation of primitive slot `i` of the `kind` tree: the hit (nearest point,
+    /// distance, element) when its squared distance is at most `key` and, if `in_region` is
+    /// set, it meets the region. The one place where primitives are evaluated, so fresh picks,
+    /// pick-all and the coherence cache agree to the last bit.
+    #[inline]
+    pub(crate) fn primitive(&self, frame: &QueryFrame, kind: EntityKind, i: usize, key: f64, in_region: bool) -> Option<Hit> {
+        let mesh = &self.instance.mesh;
+        let trees = &mesh.trees;
+        match kind {
+            EntityKind::Vertex => {
+                let v = trees.vertex_points[i];
+                let q = self.vertex(v);
+                let distance = q.length();
+                if distance * distance > key || (in_region && !frame.contains_point(q, distance)) {
+                    return None;
                 }
-            },
-        ),
-        EntityKind::Face => traverse(
-            &trees.faces,
-            &mut best_key,
-            counters,
-            |lo, hi| object.region_bound(lo, hi),
-            |first, count, key| {
-                for i in first..first + count {
-                    let c = trees.face_corners[i];
-                    let (a, b, cc) = (
-                        object.vertex(c[0]),
-                        object.vertex(c[1]),
-                        object.vertex(c[2]),
-                    );
-                    let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
-                    let distance = q.length();
-                    if distance * distance > *key || !frame.meets_triangle(a, b, cc, distance) {
-                        continue;
-                    }
-                    let triangle = trees.face_triangles[i];
-                    let face = mesh.topology.triangle_faces[triangle as usize];
-                    let mut hit = skeleton(
-                        object.instance,
-                        EntityKind::Face,
-                        face,
-                        triangle,
-                        distance,
-                        -1.0,
-                    );
-                    hit.point = frame.to_world(q);
-                    offer(
-                        best,
-                        priority,
-                        Candidate {
-                            hit,
-                            slot,
-                            primitive: i as u32,
-                        },
-                    );
-                    *key = prune_key(best.expect("just offered").hit.distance);
+                let mut hit = skeleton(self.instance, EntityKind::Vertex, v, NO_INDEX, distance, -1.0);
+                hit.point = frame.to_world(q);
+                Some(hit)
+            }
+            EntityKind::Edge => {
+                let s = trees.edge_segments[i];
+                let (a, b) = (self.vertex(s.a), self.vertex(s.b));
+                let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
+                let distance = q.length();
+                if distance * distance > key || (in_region && !frame.meets_segment(a, b, distance)) {
+                    return None;
                 }
-            },
-        ),
-        EntityKind::Interior => {}
+                let mut hit = skeleton(self.instance, EntityKind::Edge, s.edge, NO_INDEX, distance, s.segment as f64 + t);
+                hit.point = frame.to_world(q);
+                Some(hit)
+            }
+            EntityKind::Face => {
+                let c = trees.face_corners[i];
+                let (a, b, cc) = (self.vertex(c[0]), self.vertex(c[1]), self.vertex(c[2]));
+                let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
+                let distance = q.length();
+                if distance * distance > key || (in_region && !frame.meets_triangle(a, b, cc, distance)) {
+                    return None;
+                }
+                let triangle = trees.face_triangles[i];
+                let face = mesh.topology.triangle_faces[triangle as usize];
+                let mut hit = skeleton(self.instance, EntityKind::Face, face, triangle, distance, -1.0);
+                hit.point = frame.to_world(q);
+                Some(hit)
+            }
+            EntityKind::Interior => None,
+        }
     }
 }
 
@@ -579,106 +530,33 @@ pub(crate) fn collect_object(
     counters: &mut TraversalCounters,
     out: &mut Vec<Hit>,
 ) {
-    let mesh = &object.instance.mesh;
-    let trees = &mesh.trees;
-    let sphere_cap = match frame.shape {
-        RegionShape::Sphere => frame.h * frame.h * (1.0 + 1e-9) + f64::MIN_POSITIVE,
-        RegionShape::Cube => 3.0 * frame.h * frame.h * (1.0 + 1e-9) + f64::MIN_POSITIVE,
-    };
+    let cap = match frame.shape {
+        RegionShape::Sphere => frame.h * frame.h,
+        RegionShape::Cube => 3.0 * frame.h * frame.h,
+    } * (1.0 + 1e-9)
+        + f64::MIN_POSITIVE;
     let bound = |lo: DVec3, hi: DVec3| {
         let b = object.region_bound(lo, hi);
-        if b > sphere_cap { f64::INFINITY } else { b }
+        if b > cap { f64::INFINITY } else { b }
     };
-    let mut unbounded = f64::INFINITY;
-    if filter.contains(EntityKind::Vertex) {
-        traverse(
-            &trees.vertices,
-            &mut unbounded,
-            counters,
-            bound,
-            |first, count, _| {
-                for i in first..first + count {
-                    let v = trees.vertex_points[i];
-                    let q = object.vertex(v);
-                    let distance = q.length();
-                    if frame.contains_point(q, distance) {
-                        let mut hit = skeleton(
-                            object.instance,
-                            EntityKind::Vertex,
-                            v,
-                            NO_INDEX,
-                            distance,
-                            -1.0,
-                        );
-                        hit.point = frame.to_world(q);
-                        out.push(hit);
-                    }
-                }
-            },
-        );
-    }
-    if filter.contains(EntityKind::Edge) {
-        traverse(
-            &trees.edges,
-            &mut unbounded,
-            counters,
-            bound,
-            |first, count, _| {
-                for i in first..first + count {
-                    let s = trees.edge_segments[i];
-                    let (a, b) = (object.vertex(s.a), object.vertex(s.b));
-                    let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
-                    let distance = q.length();
-                    if frame.meets_segment(a, b, distance) {
-                        let mut hit = skeleton(
-                            object.instance,
-                            EntityKind::Edge,
-                            s.edge,
-                            NO_INDEX,
-                            distance,
-                            s.segment as f64 + t,
-                        );
-                        hit.point = frame.to_world(q);
-                        out.push(hit);
-                    }
-                }
-            },
-        );
-    }
-    if filter.contains(EntityKind::Face) {
-        traverse(
-            &trees.faces,
-            &mut unbounded,
-            counters,
-            bound,
-            |first, count, _| {
-                for i in first..first + count {
-                    let c = trees.face_corners[i];
-                    let (a, b, cc) = (
-                        object.vertex(c[0]),
-                        object.vertex(c[1]),
-                        object.vertex(c[2]),
-                    );
-                    let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
-                    let distance = q.length();
-                    if frame.meets_triangle(a, b, cc, distance) {
-                        let triangle = trees.face_triangles[i];
-                        let face = mesh.topology.triangle_faces[triangle as usize];
-                        let mut hit = skeleton(
-                            object.instance,
-                            EntityKind::Face,
-                            face,
-                            triangle,
-                            distance,
-                            -1.0,
-                        );
-                        hit.point = frame.to_world(q);
+    for kind in [EntityKind::Vertex, EntityKind::Edge, EntityKind::Face] {
+        if !filter.contains(kind) {
+            continue;
+        }
+        let Some(tree) = object.instance.mesh.trees.tree(kind) else {
+            continue;
+        };
+        let mut unbounded = f64::INFINITY;
+        traverse(tree, &mut unbounded, counters, bound, |first, count, _| {
+            for i in first..first + count {
+                if let Some(mut hit) = object.primitive(frame, kind, i, f64::INFINITY, true) {
+                    if kind == EntityKind::Face {
                         hit.normal = object.world_normal(i);
-                        out.push(hit);
                     }
+                    out.push(hit);
                 }
-            },
-        );
+            }
+        });
     }
 }
 
