@@ -13,6 +13,9 @@ pub struct Options {
     pub sizes: Option<Vec<usize>>,
     /// Queries per stream (overrides the scenario's default).
     pub queries: Option<usize>,
+    /// Queries per stream compared with the oracle (overrides the scenario's default; 0
+    /// skips the check, e.g. when profiling).
+    pub checks: Option<usize>,
 }
 
 /// Options help text.
@@ -20,7 +23,9 @@ pub const OPTIONS_HELP: &str = "\
   --quick            fewer queries and sizes (a smoke run, well under a minute)
   --json FILE        also write the results as a JSON array of records to FILE
   --sizes LIST       comma-separated triangle counts, e.g. 10k,100k,1M,4M
-  --queries N        queries per stream";
+  --queries N        queries per stream
+  --checks N         queries per stream compared with the brute-force oracle
+                     (default: all at 10k, hundreds at 100k, dozens beyond; 0 = skip)";
 
 /// Parses `10k`, `1M`, `4m`, `250000`, `1.5M` as a count.
 pub fn parse_count(text: &str) -> Result<usize, String> {
@@ -66,6 +71,15 @@ pub fn parse(args: &[String]) -> Result<Options, String> {
                 options.sizes = Some(sizes);
             }
             "--queries" => options.queries = Some(parse_count(&value("--queries")?)?),
+            "--checks" => {
+                let text = value("--checks")?;
+                let checks = if text.trim() == "0" {
+                    0
+                } else {
+                    parse_count(&text)?
+                };
+                options.checks = Some(checks);
+            }
             other => return Err(format!("unknown option `{other}`")),
         }
     }

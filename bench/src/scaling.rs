@@ -30,6 +30,8 @@ struct Plan {
     warm_up: usize,
     /// Sizes up to this many triangles also time the naive scan.
     naive_up_to: usize,
+    /// Oracle checks per stream, when given on the command line.
+    checks: Option<usize>,
 }
 
 impl Plan {
@@ -44,12 +46,16 @@ impl Plan {
             queries: options.queries.unwrap_or(queries),
             warm_up: 200,
             naive_up_to: 100_000,
+            checks: options.checks,
         }
     }
 
     /// Queries per stream compared with the oracle at this size: all of them at 10k, a few
     /// hundred at 100k, a few dozen beyond (the oracle is linear in the scene size).
     fn oracle_checks(&self, triangles: usize, quick: bool) -> usize {
+        if let Some(checks) = self.checks {
+            return checks.min(self.queries);
+        }
         let count = match (triangles, quick) {
             (0..=20_000, _) => usize::MAX,
             (0..=200_000, false) => 300,
@@ -105,41 +111,46 @@ impl Stream {
     }
 }
 
-/// What the picks of one batch returned, for the details block.
-#[derive(Clone, Copy, Debug, Default)]
+/// Result classes of a pick, for the details block.
+const CLASSES: [&str; 5] = ["none", "vertex", "edge", "face", "interior"];
+
+fn class_of(hit: &Option<Hit>) -> usize {
+    match hit.map(|h| h.kind) {
+        None => 0,
+        Some(EntityKind::Vertex) => 1,
+        Some(EntityKind::Edge) => 2,
+        Some(EntityKind::Face) => 3,
+        Some(EntityKind::Interior) => 4,
+    }
+}
+
+/// What the picks of one batch returned and how much work they did.
+#[derive(Clone, Debug, Default)]
 struct Outcomes {
-    by_kind: [usize; 5],
+    by_class: Vec<LatencyStats>,
     nodes_visited: u64,
     exact_tests: u64,
 }
 
 impl Outcomes {
-    fn add(&mut self, hit: &Option<Hit>) {
-        let slot = match hit.map(|h| h.kind) {
-            None => 0,
-            Some(EntityKind::Vertex) => 1,
-            Some(EntityKind::Edge) => 2,
-            Some(EntityKind::Face) => 3,
-            Some(EntityKind::Interior) => 4,
-        };
-        self.by_kind[slot] += 1;
-    }
-
     fn describe(&self, stats: &LatencyStats) -> String {
         let n = stats.count.max(1) as f64;
-        let pct = |k: usize| 100.0 * self.by_kind[k] as f64 / n;
-        format!(
-            "vertex {:.1}% edge {:.1}% face {:.1}% interior {:.1}% none {:.1}%; \
-             {:.1} nodes and {:.1} exact tests per query; max {:.1} µs",
-            pct(1),
-            pct(2),
-            pct(3),
-            pct(4),
-            pct(0),
+        let mut text = format!(
+            "{:.1} nodes, {:.1} exact tests per query; max {:.1} µs; by result:",
             self.nodes_visited as f64 / n,
             self.exact_tests as f64 / n,
             stats.max_us
-        )
+        );
+        for (name, class) in CLASSES.iter().zip(&self.by_class) {
+            if class.count > 0 {
+                text.push_str(&format!(
+                    " {name} {:.1}% ({:.2} µs)",
+                    100.0 * class.count as f64 / n,
+                    class.mean_us
+                ));
+            }
+        }
+        text
     }
 }
 
@@ -150,20 +161,22 @@ fn time_picks(
     queries: &Queries,
     scratch: &mut QueryScratch,
 ) -> (LatencyStats, Outcomes) {
-    let mut outcomes = Outcomes::default();
     scratch.counters = Default::default();
-    let stats = match queries {
-        Queries::Points(points) => timing::time_each(points, |&p| {
+    let (stats, by_class) = match queries {
+        Queries::Points(points) => timing::time_each_classified(points, CLASSES.len(), |&p| {
             let hit = query::pick(snapshot, request, black_box(p), scratch).expect("valid");
-            outcomes.add(&black_box(hit));
+            class_of(&black_box(hit))
         }),
-        Queries::Rays(rays) => timing::time_each(rays, |r| {
+        Queries::Rays(rays) => timing::time_each_classified(rays, CLASSES.len(), |r| {
             let hit = query::pick_ray(snapshot, request, black_box(r), scratch).expect("valid");
-            outcomes.add(&black_box(hit));
+            class_of(&black_box(hit))
         }),
     };
-    outcomes.nodes_visited = scratch.counters.nodes_visited;
-    outcomes.exact_tests = scratch.counters.exact_tests;
+    let outcomes = Outcomes {
+        by_class,
+        nodes_visited: scratch.counters.nodes_visited,
+        exact_tests: scratch.counters.exact_tests,
+    };
     (stats, outcomes)
 }
 
@@ -328,7 +341,10 @@ pub fn run(options: &Options) -> Vec<Record> {
         }
         println!();
     }
-    println!("details (pickcube rows: what the timed picks returned, work per query):");
+    println!(
+        "details (pickcube rows: tree nodes and exact primitive tests per query, and the share \
+         and mean time of each kind of result):"
+    );
     for line in &details {
         println!("  {line}");
     }

@@ -34,6 +34,35 @@ pub fn time_each<T>(items: &[T], mut query: impl FnMut(&T)) -> LatencyStats {
     summarize(total, &mut each)
 }
 
+/// Like [`time_each`], where `query` also returns a class `< classes` for each item (e.g. the
+/// kind of entity picked); returns the batch statistics and statistics per class (whose mean
+/// is the mean of the per-query times, since a class has no batch wall time of its own).
+pub fn time_each_classified<T>(
+    items: &[T],
+    classes: usize,
+    mut query: impl FnMut(&T) -> usize,
+) -> (LatencyStats, Vec<LatencyStats>) {
+    let mut each = Vec::with_capacity(items.len());
+    let mut by_class: Vec<Vec<Duration>> = vec![Vec::new(); classes];
+    let batch = Instant::now();
+    for item in items {
+        let start = Instant::now();
+        let class = query(item);
+        let elapsed = start.elapsed();
+        each.push(elapsed);
+        by_class[class].push(elapsed);
+    }
+    let total = batch.elapsed();
+    let per_class = by_class
+        .iter_mut()
+        .map(|times| {
+            let sum: Duration = times.iter().sum();
+            summarize(sum, times)
+        })
+        .collect();
+    (summarize(total, &mut each), per_class)
+}
+
 /// Statistics from a batch's wall time and its per-query times (sorted in place).
 pub fn summarize(total: Duration, each: &mut [Duration]) -> LatencyStats {
     if each.is_empty() {
