@@ -445,7 +445,7 @@ impl Scene {
                 "is an object id, not a mesh id"
             }));
         }
-        let slot = ((raw & 0xffff_ffff) - 1) as u32;
+        let slot = (raw & 0xffff_ffff).wrapping_sub(1) as u32; // slot bits 0 -> u32::MAX, never issued
         let generation = ((raw >> 32) & ((1 << GENERATION_BITS) - 1)) as u32;
         let entry = if object {
             self.objects
