@@ -50,11 +50,16 @@ pub mod mesh;
 pub mod oracle;
 pub mod query;
 pub mod scene;
+pub mod snap;
 
-pub use cursor::{Cursor, CursorStats};
+pub use cursor::{Cursor, CursorOptions, CursorStats};
 pub use error::{Error, ErrorKind, Result};
 pub use mesh::{Closedness, Mesh, MeshDesc, Polylines, Positions};
 pub use query::{
     EntityFilter, EntityKind, Hit, NO_INDEX, PickRequest, Priority, Ray, RegionShape, compare_hits,
 };
 pub use scene::{MeshId, ObjectId, ObjectInstance, Scene, SharedScene, Snapshot};
+pub use snap::{
+    EdgeCircle, Snap, SnapCandidate, SnapContext, SnapDesc, SnapGuide, SnapMode, SnapModes,
+    SnapPoints, SnapPriority, SnapRule, WorkingPlane,
+};

@@ -3,12 +3,58 @@
 //! A cursor is what a user moves: a mouse, a VR hand, a haptic stylus. Each keeps its own
 //! settings and buffers, so several cursors can pick the same snapshot from several threads
 //! (one thread per cursor at a time).
+//!
+//! Each cursor also keeps a coherence cache (see [`coherence`](self) module docs in
+//! `coherence.rs`): picks along a moving cursor reuse the entities found near the previous
+//! position, with results identical to fresh picks.
+
+mod coherence;
 
 use glam::DVec3;
 
-use crate::error::Result;
-use crate::query::{self, Hit, PickRequest, QueryScratch, Ray};
+use crate::error::{Error, Result};
+use crate::query::{self, EntityKind, Hit, PickRequest, QueryScratch, Ray, RegionShape};
 use crate::scene::Snapshot;
+
+use coherence::Coherence;
+
+/// Per-cursor behaviour beyond the pick settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CursorOptions {
+    /// Use the coherence cache (default on). Results are identical either way.
+    pub coherence: bool,
+    /// Hysteresis ("stickiness") factor `k`; 0 turns it off (the default), otherwise `k ≥ 1`.
+    ///
+    /// The rule, exactly: let `P` be the hit this cursor returned last and `W` the winner of
+    /// the new pick. If `W` is `P`'s entity, or `W`'s kind has higher priority than `P`'s
+    /// (vertex > edge > face > interior), `W` is returned. Otherwise, if `P`'s entity (same
+    /// object, kind and element, not an interior hit) is still within distance `k × pick
+    /// distance` of the cursor and still passes the filter and mask, `P`'s entity is returned,
+    /// recomputed at the new position (nearest point, distance). Otherwise `W` is returned
+    /// (possibly none).
+    pub stickiness: f64,
+}
+
+impl Default for CursorOptions {
+    fn default() -> Self {
+        Self {
+            coherence: true,
+            stickiness: 0.0,
+        }
+    }
+}
+
+impl CursorOptions {
+    fn validate(&self) -> Result<()> {
+        let k = self.stickiness;
+        if !(k == 0.0 || (k.is_finite() && k >= 1.0)) {
+            return Err(Error::invalid(format!(
+                "stickiness = {k} must be 0 (off) or a finite factor >= 1"
+            )));
+        }
+        Ok(())
+    }
+}
 
 /// Counters of one cursor's work since creation or the last [`Cursor::reset`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -28,8 +74,13 @@ pub struct CursorStats {
 #[derive(Debug)]
 pub struct Cursor {
     pub(crate) request: PickRequest,
+    pub(crate) options: CursorOptions,
     pub(crate) scratch: QueryScratch,
     pub(crate) stats: CursorStats,
+    coherence: Coherence,
+    /// The last hit returned, for stickiness.
+    last_hit: Option<Hit>,
+    all_hits: Vec<Hit>,
 }
 
 impl Cursor {
@@ -38,12 +89,42 @@ impl Cursor {
     /// # Errors
     /// [`crate::ErrorKind::InvalidArgument`] when the settings are invalid.
     pub fn new(request: PickRequest) -> Result<Self> {
+        Self::with_options(request, CursorOptions::default())
+    }
+
+    /// A cursor with settings and options.
+    ///
+    /// # Errors
+    /// [`crate::ErrorKind::InvalidArgument`] when the settings or options are invalid.
+    pub fn with_options(request: PickRequest, options: CursorOptions) -> Result<Self> {
         request.validate()?;
+        options.validate()?;
         Ok(Self {
             request,
+            options,
             scratch: QueryScratch::default(),
             stats: CursorStats::default(),
+            coherence: Coherence::default(),
+            last_hit: None,
+            all_hits: Vec::new(),
         })
+    }
+
+    /// The options.
+    pub fn options(&self) -> &CursorOptions {
+        &self.options
+    }
+
+    /// Replaces the options; on error the old ones stay. Clears the cache and the sticky hit.
+    ///
+    /// # Errors
+    /// [`crate::ErrorKind::InvalidArgument`] when the options are invalid.
+    pub fn set_options(&mut self, options: CursorOptions) -> Result<()> {
+        options.validate()?;
+        self.options = options;
+        self.coherence.reset();
+        self.last_hit = None;
+        Ok(())
     }
 
     /// The settings.
@@ -58,6 +139,7 @@ impl Cursor {
     pub fn set_request(&mut self, request: PickRequest) -> Result<()> {
         request.validate()?;
         self.request = request;
+        self.last_hit = None;
         Ok(())
     }
 
@@ -66,10 +148,12 @@ impl Cursor {
         self.stats
     }
 
-    /// Clears statistics and any cached state.
+    /// Clears statistics, the coherence cache and the sticky hit.
     pub fn reset(&mut self) {
         self.stats = CursorStats::default();
         self.scratch.counters = Default::default();
+        self.coherence.reset();
+        self.last_hit = None;
     }
 
     fn account(&mut self) {
@@ -83,9 +167,62 @@ impl Cursor {
     /// # Errors
     /// [`crate::ErrorKind::InvalidArgument`] for a non-finite position.
     pub fn pick(&mut self, snapshot: &Snapshot, position: DVec3) -> Result<Option<Hit>> {
-        let result = query::pick(snapshot, &self.request, position, &mut self.scratch);
+        let result = self.pick_unaccounted(snapshot, position);
         self.account();
         result
+    }
+
+    fn pick_unaccounted(&mut self, snapshot: &Snapshot, position: DVec3) -> Result<Option<Hit>> {
+        let winner = if self.options.coherence {
+            self.coherence.pick(
+                snapshot,
+                &self.request,
+                position,
+                &mut self.scratch,
+                &mut self.stats.cache_hits,
+            )?
+        } else {
+            query::pick(snapshot, &self.request, position, &mut self.scratch)?
+        };
+        let hit = self.apply_stickiness(snapshot, position, winner)?;
+        self.last_hit = hit;
+        Ok(hit)
+    }
+
+    /// The hysteresis rule of [`CursorOptions::stickiness`].
+    fn apply_stickiness(
+        &mut self,
+        snapshot: &Snapshot,
+        position: DVec3,
+        winner: Option<Hit>,
+    ) -> Result<Option<Hit>> {
+        let k = self.options.stickiness;
+        let Some(previous) = self.last_hit else {
+            return Ok(winner);
+        };
+        if k == 0.0
+            || previous.kind == EntityKind::Interior
+            || !self.request.filter.contains(previous.kind)
+        {
+            return Ok(winner);
+        }
+        if let Some(w) = winner {
+            if (w.object, w.kind, w.element) == (previous.object, previous.kind, previous.element)
+                || w.kind < previous.kind
+            {
+                return Ok(winner);
+            }
+        }
+        Ok(sticky_entity(
+            snapshot,
+            &self.request,
+            &previous,
+            position,
+            k,
+            &mut self.scratch,
+            &mut self.all_hits,
+        )?
+        .or(winner))
     }
 
     /// Every candidate around a position, in ranking order. See [`query::pick_all`].
@@ -108,8 +245,63 @@ impl Cursor {
     /// # Errors
     /// [`crate::ErrorKind::InvalidArgument`] for an invalid ray.
     pub fn pick_ray(&mut self, snapshot: &Snapshot, ray: &Ray) -> Result<Option<Hit>> {
-        let result = query::pick_ray(snapshot, &self.request, ray, &mut self.scratch);
+        let result = self.pick_ray_unaccounted(snapshot, ray);
         self.account();
         result
     }
+
+    fn pick_ray_unaccounted(&mut self, snapshot: &Snapshot, ray: &Ray) -> Result<Option<Hit>> {
+        ray.validate()?;
+        self.request.validate()?;
+        // The surface hit is found fresh; the pick at the hit point goes through the cache,
+        // which a coherent mouse path keeps warm.
+        match query::ray::first_surface_hit(
+            snapshot,
+            ray,
+            self.request.object_mask,
+            &mut self.scratch.counters,
+        ) {
+            Some(surface) => {
+                let position = ray.origin + ray.direction.normalize() * surface.t;
+                let found = self.pick_unaccounted(snapshot, position)?;
+                if found.is_none() && self.request.filter.contains(EntityKind::Face) {
+                    let hit = query::ray::surface_hit_as_face(snapshot, &surface, position);
+                    self.last_hit = Some(hit);
+                    return Ok(Some(hit));
+                }
+                Ok(found)
+            }
+            None => {
+                let hit =
+                    query::ray::near_ray(snapshot, &self.request, ray, &mut self.scratch.counters);
+                self.last_hit = hit;
+                Ok(hit)
+            }
+        }
+    }
+}
+
+/// `previous`'s entity recomputed at `position`, if it is within `k × pick distance`.
+fn sticky_entity(
+    snapshot: &Snapshot,
+    request: &PickRequest,
+    previous: &Hit,
+    position: DVec3,
+    k: f64,
+    scratch: &mut QueryScratch,
+    all: &mut Vec<Hit>,
+) -> Result<Option<Hit>> {
+    let reach = PickRequest {
+        shape: RegionShape::Sphere,
+        pick_distance: k * request.pick_distance,
+        filter: previous.kind.flag(),
+        ..*request
+    };
+    query::pick_all(snapshot, &reach, position, scratch, all)?;
+    Ok(all
+        .iter()
+        .find(|h| {
+            (h.object, h.kind, h.element) == (previous.object, previous.kind, previous.element)
+        })
+        .copied())
 }

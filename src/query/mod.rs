@@ -8,7 +8,7 @@
 //! oracle in [`crate::oracle`] uses it too, so the two can only disagree on geometry.
 
 mod pick;
-mod ray;
+pub(crate) mod ray;
 
 use std::cmp::Ordering;
 
@@ -17,7 +17,7 @@ use glam::{DQuat, DVec3};
 use crate::error::{Error, Result};
 use crate::scene::{MeshId, ObjectId};
 
-pub(crate) use pick::{ObjectFrame, QueryFrame, inside_directions};
+pub(crate) use pick::{ObjectFrame, QueryFrame, candidate_objects, inside_directions};
 pub use pick::{QueryScratch, pick, pick_all};
 pub use ray::pick_ray;
 pub(crate) use ray::ray_frame;

@@ -350,7 +350,15 @@ fn search_kind(
         |first, count, key| {
             for i in first..first + count {
                 if let Some(hit) = object.primitive(frame, kind, i, *key, true) {
-                    offer(best, priority, Candidate { hit, slot, primitive: i as u32 });
+                    offer(
+                        best,
+                        priority,
+                        Candidate {
+                            hit,
+                            slot,
+                            primitive: i as u32,
+                        },
+                    );
                     *key = prune_key(best.expect("just offered").hit.distance);
                 }
             }
@@ -359,12 +367,48 @@ fn search_kind(
 }
 
 impl ObjectFrame<'_> {
+    /// World-space bounds of primitive slot `i` of the `kind` tree, widened by a relative
+    /// rounding allowance.
+    pub(crate) fn primitive_world_bounds(&self, kind: EntityKind, i: usize) -> (DVec3, DVec3) {
+        let mesh = &self.instance.mesh;
+        let trees = &mesh.trees;
+        let world = |v: u32| {
+            self.instance
+                .to_world
+                .transform_point3(mesh.positions[v as usize].as_dvec3())
+        };
+        let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
+        let mut add = |v: u32| {
+            let p = world(v);
+            lo = lo.min(p);
+            hi = hi.max(p);
+        };
+        match kind {
+            EntityKind::Vertex => add(trees.vertex_points[i]),
+            EntityKind::Edge => {
+                add(trees.edge_segments[i].a);
+                add(trees.edge_segments[i].b);
+            }
+            EntityKind::Face => trees.face_corners[i].into_iter().for_each(&mut add),
+            EntityKind::Interior => {}
+        }
+        let slack = (lo.abs().max(hi.abs()).max_element() + (hi - lo).max_element()) * 1e-12;
+        (lo - slack, hi + slack)
+    }
+
     /// Exact evaluation of primitive slot `i` of the `kind` tree: the hit (nearest point,
     /// distance, element) when its squared distance is at most `key` and, if `in_region` is
     /// set, it meets the region. The one place where primitives are evaluated, so fresh picks,
     /// pick-all and the coherence cache agree to the last bit.
     #[inline]
-    pub(crate) fn primitive(&self, frame: &QueryFrame, kind: EntityKind, i: usize, key: f64, in_region: bool) -> Option<Hit> {
+    pub(crate) fn primitive(
+        &self,
+        frame: &QueryFrame,
+        kind: EntityKind,
+        i: usize,
+        key: f64,
+        in_region: bool,
+    ) -> Option<Hit> {
         let mesh = &self.instance.mesh;
         let trees = &mesh.trees;
         match kind {
@@ -375,7 +419,14 @@ impl ObjectFrame<'_> {
                 if distance * distance > key || (in_region && !frame.contains_point(q, distance)) {
                     return None;
                 }
-                let mut hit = skeleton(self.instance, EntityKind::Vertex, v, NO_INDEX, distance, -1.0);
+                let mut hit = skeleton(
+                    self.instance,
+                    EntityKind::Vertex,
+                    v,
+                    NO_INDEX,
+                    distance,
+                    -1.0,
+                );
                 hit.point = frame.to_world(q);
                 Some(hit)
             }
@@ -384,10 +435,18 @@ impl ObjectFrame<'_> {
                 let (a, b) = (self.vertex(s.a), self.vertex(s.b));
                 let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
                 let distance = q.length();
-                if distance * distance > key || (in_region && !frame.meets_segment(a, b, distance)) {
+                if distance * distance > key || (in_region && !frame.meets_segment(a, b, distance))
+                {
                     return None;
                 }
-                let mut hit = skeleton(self.instance, EntityKind::Edge, s.edge, NO_INDEX, distance, s.segment as f64 + t);
+                let mut hit = skeleton(
+                    self.instance,
+                    EntityKind::Edge,
+                    s.edge,
+                    NO_INDEX,
+                    distance,
+                    s.segment as f64 + t,
+                );
                 hit.point = frame.to_world(q);
                 Some(hit)
             }
@@ -396,12 +455,21 @@ impl ObjectFrame<'_> {
                 let (a, b, cc) = (self.vertex(c[0]), self.vertex(c[1]), self.vertex(c[2]));
                 let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
                 let distance = q.length();
-                if distance * distance > key || (in_region && !frame.meets_triangle(a, b, cc, distance)) {
+                if distance * distance > key
+                    || (in_region && !frame.meets_triangle(a, b, cc, distance))
+                {
                     return None;
                 }
                 let triangle = trees.face_triangles[i];
                 let face = mesh.topology.triangle_faces[triangle as usize];
-                let mut hit = skeleton(self.instance, EntityKind::Face, face, triangle, distance, -1.0);
+                let mut hit = skeleton(
+                    self.instance,
+                    EntityKind::Face,
+                    face,
+                    triangle,
+                    distance,
+                    -1.0,
+                );
                 hit.point = frame.to_world(q);
                 Some(hit)
             }

@@ -163,7 +163,7 @@ pub fn pick_ray(
     Ok(near_ray(snapshot, request, ray, &mut scratch.counters))
 }
 
-fn surface_hit_as_face(snapshot: &Snapshot, hit: &SurfaceHit, position: DVec3) -> Hit {
+pub(crate) fn surface_hit_as_face(snapshot: &Snapshot, hit: &SurfaceHit, position: DVec3) -> Hit {
     let instance = snapshot.slot(hit.slot).expect("hit slots are live");
     let trees = &instance.mesh.trees;
     let triangle = trees.face_triangles[hit.primitive as usize];

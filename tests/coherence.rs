@@ -1,0 +1,252 @@
+//! The coherence cache is an acceleration, never an approximation: along random cursor paths
+//! (smooth, jittery, with teleports) through random scenes edited between steps, every hit with
+//! the cache equals a fresh brute-force pick. And the stickiness rule, exactly as documented.
+
+mod common;
+
+use common::*;
+use glam::{DAffine3, DVec3};
+use pickcube::{
+    Cursor, CursorOptions, EntityKind, Hit, MeshDesc, PickRequest, Positions, Scene, oracle,
+};
+use proptest::prelude::{ProptestConfig, any, proptest};
+
+fn walk(seed: u64, offset: DVec3) {
+    let mut rng = Rng::new(seed);
+    let mut scene = random_scene(&mut rng, offset);
+    let mut snapshot = scene.scene.commit();
+    let request = random_request(&mut rng);
+    let mut cached = Cursor::new(request).unwrap();
+    let mut position = offset + rng.vec(-2.0, 2.0);
+    let mut velocity = rng.vec(-1.0, 1.0).normalize_or_zero()
+        * request.pick_distance.max(0.05)
+        * rng.range(0.05, 0.6);
+    for step in 0..160 {
+        match rng.below(20) {
+            0 => position = offset + rng.vec(-3.0, 3.0), // teleport
+            1 | 2 => {
+                velocity = rng.vec(-1.0, 1.0).normalize_or_zero()
+                    * request.pick_distance.max(0.05)
+                    * rng.range(0.01, 0.6)
+            }
+            3 => position += rng.vec(-1.0, 1.0) * request.pick_distance * 0.05, // jitter
+            _ => {}
+        }
+        position += velocity;
+        if step % 23 == 22 {
+            // An edit: move, hide, re-show or remove an object, or add one.
+            let ids: Vec<_> = snapshot.objects().map(|o| o.id()).collect();
+            if !ids.is_empty() && rng.chance(0.8) {
+                let id = ids[rng.below(ids.len())];
+                match rng.below(4) {
+                    0 => scene.scene.set_transform(id, {
+                        let mut t = random_transform(&mut rng);
+                        t.translation += offset;
+                        t
+                    }),
+                    1 => scene.scene.set_mask(id, 0),
+                    2 => scene.scene.set_mask(id, u32::MAX),
+                    _ => scene.scene.remove_object(id),
+                }
+                .unwrap();
+            } else {
+                let mesh = scene.meshes[rng.below(scene.meshes.len())].0;
+                let mut t = random_transform(&mut rng);
+                t.translation += offset;
+                scene.scene.add_object(mesh, t, 99).unwrap();
+            }
+            snapshot = scene.scene.commit();
+        }
+        let got = cached.pick(&snapshot, position).unwrap();
+        let want = oracle::pick(&snapshot, &request, position).unwrap();
+        assert_same_hit(
+            got.as_ref(),
+            want.as_ref(),
+            &format!("seed {seed}, step {step} at {position}, {request:?}"),
+        );
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 160, .. ProptestConfig::default() })]
+
+    #[test]
+    fn cached_picks_equal_brute_force_along_random_paths(seed in any::<u64>()) {
+        walk(seed, DVec3::ZERO);
+    }
+
+    #[test]
+    fn cached_picks_equal_brute_force_far_from_the_origin(seed in any::<u64>()) {
+        walk(seed, DVec3::new(-3.0e7, 1.0e7, 2.0e6));
+    }
+}
+
+/// A dense grid surface so the cache has many entries; a slow sweep across it must reuse them.
+#[test]
+fn a_slow_sweep_hits_the_cache_and_does_fewer_exact_computations() {
+    let n = 60u32;
+    let mut positions = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            let (x, y) = (i as f32 / n as f32, j as f32 / n as f32);
+            positions.extend([x, y, 0.02 * (9.0 * x).sin() * (7.0 * y).cos()]);
+        }
+    }
+    let mut triangles = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            let a = j * (n + 1) + i;
+            triangles.extend([a, a + 1, a + n + 2, a, a + n + 2, a + n + 1]);
+        }
+    }
+    let mut scene = Scene::new();
+    let mesh = scene
+        .add_mesh(&MeshDesc::new(
+            Positions::packed_f32(&positions),
+            &triangles,
+        ))
+        .unwrap();
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let snapshot = scene.commit();
+    let request = PickRequest {
+        pick_distance: 0.02,
+        ..PickRequest::default()
+    };
+    let mut cached = Cursor::new(request).unwrap();
+    let mut fresh = Cursor::with_options(
+        request,
+        CursorOptions {
+            coherence: false,
+            ..CursorOptions::default()
+        },
+    )
+    .unwrap();
+    for step in 0..400 {
+        let t = step as f64 / 400.0;
+        let (x, y) = (0.2 + 0.6 * t, 0.3 + 0.1 * (t * 9.0).sin());
+        // Hovering 5 mm (a quarter of the pick distance) above the wavy surface.
+        let p = DVec3::new(x, y, 0.02 * (9.0 * x).sin() * (7.0 * y).cos() + 0.005);
+        assert_eq!(
+            cached.pick(&snapshot, p).unwrap(),
+            fresh.pick(&snapshot, p).unwrap(),
+            "step {step}"
+        );
+    }
+    let (c, f) = (cached.stats(), fresh.stats());
+    assert_eq!((c.picks, f.picks), (400, 400));
+    assert!(c.cache_hits > 300, "cache hits {}", c.cache_hits);
+    // Most picks are answered from the cache; each rebuild still costs a full search, so the
+    // total saving in exact computations is modest on this dense surface.
+    assert!(
+        c.exact_computations < f.exact_computations,
+        "cached {} vs fresh {}",
+        c.exact_computations,
+        f.exact_computations
+    );
+    assert_eq!(f.cache_hits, 0);
+}
+
+/// An edit far from the cursor keeps the cache; an edit near it rebuilds it.
+#[test]
+fn far_edits_keep_the_cache_near_edits_invalidate_it() {
+    let b = box_mesh(DVec3::ZERO, DVec3::ONE);
+    let mut scene = Scene::new();
+    let mesh = scene.add_mesh(&b.desc()).unwrap();
+    let near = scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let far = scene
+        .add_object(
+            mesh,
+            DAffine3::from_translation(DVec3::new(50.0, 0.0, 0.0)),
+            1,
+        )
+        .unwrap();
+    let mut cursor = Cursor::new(PickRequest {
+        pick_distance: 0.05,
+        ..PickRequest::default()
+    })
+    .unwrap();
+    let snapshot = scene.commit();
+    let p = DVec3::new(0.5, 0.5, 1.01);
+    cursor.pick(&snapshot, p).unwrap();
+    let p = p + DVec3::new(0.001, 0.0, 0.0);
+    cursor.pick(&snapshot, p).unwrap();
+    assert_eq!(cursor.stats().cache_hits, 1);
+    scene
+        .set_transform(far, DAffine3::from_translation(DVec3::new(60.0, 0.0, 0.0)))
+        .unwrap();
+    let snapshot = scene.commit();
+    cursor.pick(&snapshot, p).unwrap();
+    assert_eq!(cursor.stats().cache_hits, 2, "a far edit keeps the cache");
+    scene
+        .set_transform(near, DAffine3::from_translation(DVec3::new(0.0, 0.0, 0.5)))
+        .unwrap();
+    let snapshot = scene.commit();
+    let hit = cursor.pick(&snapshot, p).unwrap();
+    assert_eq!(
+        cursor.stats().cache_hits,
+        2,
+        "a near edit rebuilds the cache"
+    );
+    assert_eq!(hit, oracle::pick(&snapshot, cursor.request(), p).unwrap());
+}
+
+/// The stickiness rule of `CursorOptions::stickiness`, checked against a direct reading of it.
+#[test]
+fn stickiness_follows_its_documented_rule() {
+    for seed in 0..60u64 {
+        let mut rng = Rng::new(seed);
+        let mut scene = random_scene(&mut rng, DVec3::ZERO);
+        let snapshot = scene.scene.commit();
+        let mut request = random_request(&mut rng);
+        request.pick_distance = request.pick_distance.max(0.1);
+        let k = rng.range(1.0, 3.0);
+        let mut sticky = Cursor::with_options(
+            request,
+            CursorOptions {
+                stickiness: k,
+                ..CursorOptions::default()
+            },
+        )
+        .unwrap();
+        let mut previous: Option<Hit> = None;
+        let mut position = rng.vec(-2.0, 2.0);
+        for step in 0..120 {
+            position += rng.vec(-1.0, 1.0) * request.pick_distance * 0.3;
+            let got = sticky.pick(&snapshot, position).unwrap();
+            let winner = oracle::pick(&snapshot, &request, position).unwrap();
+            // The rule, read literally.
+            let want = match previous {
+                Some(p) if p.kind != EntityKind::Interior && request.filter.contains(p.kind) => {
+                    let same = winner.is_some_and(|w| {
+                        (w.object, w.kind, w.element) == (p.object, p.kind, p.element)
+                    });
+                    let higher = winner.is_some_and(|w| w.kind < p.kind);
+                    if same || higher {
+                        winner
+                    } else {
+                        let reach = PickRequest {
+                            shape: pickcube::RegionShape::Sphere,
+                            pick_distance: k * request.pick_distance,
+                            filter: p.kind.flag(),
+                            ..request
+                        };
+                        oracle::pick_all(&snapshot, &reach, position)
+                            .unwrap()
+                            .into_iter()
+                            .find(|h| {
+                                (h.object, h.kind, h.element) == (p.object, p.kind, p.element)
+                            })
+                            .or(winner)
+                    }
+                }
+                _ => winner,
+            };
+            assert_same_hit(
+                got.as_ref(),
+                want.as_ref(),
+                &format!("seed {seed} step {step}"),
+            );
+            previous = got;
+        }
+    }
+}
