@@ -284,8 +284,8 @@ pub(crate) fn traverse<B, L>(
     };
     let node_box = |n: &obvhs::bvh2::node::Bvh2Node| {
         (
-            DVec3::from(n.aabb.min.as_dvec3()),
-            DVec3::from(n.aabb.max.as_dvec3()),
+            n.aabb.min.as_dvec3(),
+            n.aabb.max.as_dvec3(),
         )
     };
     counters.nodes_visited += 1;

@@ -96,7 +96,7 @@ impl QueryFrame {
 
     /// A query-frame point back in world space.
     #[inline]
-    pub(crate) fn to_world(&self, q: DVec3) -> DVec3 {
+    pub(crate) fn to_world(self, q: DVec3) -> DVec3 {
         self.position + self.rotation * q
     }
 }
