@@ -1,0 +1,261 @@
+//! The snap context: per-mesh feature caches, caller data (special points, exact circles) and
+//! the state that carries from one snap call to the next (hover history, previous winner).
+
+use std::collections::{HashMap, VecDeque};
+use std::sync::{Arc, Weak};
+
+use glam::DVec3;
+
+use super::SnapIdentity;
+use super::features::MeshFeatures;
+use super::gather::Gathered;
+use crate::error::{Error, Result};
+use crate::mesh::Mesh;
+use crate::scene::{MeshId, ObjectId, ObjectInstance};
+
+/// How many recently hovered straight edges extension and parallel snaps remember (as
+/// FreeCAD's `lastObj`).
+pub const HOVER_HISTORY: usize = 8;
+
+/// Exact circle data for one edge of a mesh, from a B-rep: replaces the fit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EdgeCircle {
+    /// Edge (polyline) index in the mesh.
+    pub edge: u32,
+    /// Centre, in the mesh's input coordinates (as passed to `add_mesh`).
+    pub centre: DVec3,
+    /// Normal of the circle's plane (any non-zero length).
+    pub normal: DVec3,
+    /// Radius (> 0).
+    pub radius: f64,
+}
+
+/// Caller-supplied snap points per object (a wall's base point, a socket), in the mesh's input
+/// coordinates, so they move with the object.
+///
+/// Lookup is per object: the points of objects whose points' box (moved with the object)
+/// comes within the tolerance are tested, so the cost grows with the number of objects that
+/// have special points, not with the number of points.
+#[derive(Clone, Debug, Default)]
+pub struct SnapPoints {
+    points: HashMap<ObjectId, ObjectPoints>,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct ObjectPoints {
+    pub points: Vec<DVec3>,
+    pub min: DVec3,
+    pub max: DVec3,
+}
+
+impl SnapPoints {
+    /// Sets (replaces) the special points of an object; an empty slice removes them.
+    ///
+    /// # Errors
+    /// [`crate::ErrorKind::InvalidArgument`] for a non-finite or too large coordinate.
+    pub fn set(&mut self, object: ObjectId, points: &[DVec3]) -> Result<()> {
+        for (i, p) in points.iter().enumerate() {
+            if !p.is_finite() || p.abs().max_element() > crate::scene::MAX_POSITION {
+                return Err(Error::invalid(format!(
+                    "set_special_points: points[{i}] = ({}, {}, {}) is not finite or too large",
+                    p.x, p.y, p.z
+                )));
+            }
+        }
+        if points.is_empty() {
+            self.points.remove(&object);
+            return Ok(());
+        }
+        let min = points.iter().fold(DVec3::INFINITY, |m, p| m.min(*p));
+        let max = points.iter().fold(DVec3::NEG_INFINITY, |m, p| m.max(*p));
+        self.points.insert(
+            object,
+            ObjectPoints {
+                points: points.to_vec(),
+                min,
+                max,
+            },
+        );
+        Ok(())
+    }
+
+    /// The special points of an object.
+    pub fn get(&self, object: ObjectId) -> &[DVec3] {
+        self.points.get(&object).map_or(&[], |p| &p.points)
+    }
+
+    /// Removes every point.
+    pub fn clear(&mut self) {
+        self.points.clear();
+    }
+
+    /// Objects with special points and their points, in object id order.
+    pub(crate) fn sorted(&self) -> Vec<(ObjectId, &ObjectPoints)> {
+        let mut v: Vec<_> = self.points.iter().map(|(k, v)| (*k, v)).collect();
+        v.sort_unstable_by_key(|e| e.0);
+        v
+    }
+}
+
+struct CacheEntry {
+    mesh: Weak<Mesh>,
+    features: Arc<MeshFeatures>,
+}
+
+/// State and caches for snapping with one cursor. Create one per cursor and pass it to every
+/// snap call; it is cheap to create, and fills its caches as meshes are met.
+pub struct SnapContext {
+    /// Special points per object ([`super::SnapMode::Special`]).
+    pub special_points: SnapPoints,
+    /// Relative tolerance of the circle fit: a polyline is an arc when every point lies within
+    /// `circle_fit_tolerance × radius` of the fitted circle (and the arc is planar, turns one
+    /// way, with segments of at most 50°). Default 1e-3. Changing it clears the caches on the
+    /// next call.
+    pub circle_fit_tolerance: f64,
+    fit_tolerance_used: f64,
+    exact_circles: HashMap<MeshId, Vec<EdgeCircle>>,
+    cache: HashMap<(usize, MeshId), CacheEntry>,
+    history: VecDeque<(ObjectId, u32)>,
+    last_winner: Option<SnapIdentity>,
+    pub(crate) gathered: Gathered,
+    pub(crate) candidates: Vec<super::SnapCandidate>,
+}
+
+impl std::fmt::Debug for SnapContext {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SnapContext")
+            .field("cached_meshes", &self.cache.len())
+            .field("history", &self.history)
+            .field("last_winner", &self.last_winner)
+            .finish()
+    }
+}
+
+impl Default for SnapContext {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl SnapContext {
+    /// An empty context.
+    pub fn new() -> Self {
+        Self {
+            special_points: SnapPoints::default(),
+            circle_fit_tolerance: 1e-3,
+            fit_tolerance_used: 1e-3,
+            exact_circles: HashMap::new(),
+            cache: HashMap::new(),
+            history: VecDeque::new(),
+            last_winner: None,
+            gathered: Gathered::default(),
+            candidates: Vec::new(),
+        }
+    }
+
+    /// Sets exact circle data for edges of a mesh (replacing earlier data for that mesh);
+    /// those edges skip the fit. An empty slice removes the data.
+    ///
+    /// # Errors
+    /// [`crate::ErrorKind::InvalidArgument`] for a non-finite centre, a zero normal or a
+    /// non-positive radius.
+    pub fn set_edge_circles(&mut self, mesh: MeshId, circles: &[EdgeCircle]) -> Result<()> {
+        for (i, c) in circles.iter().enumerate() {
+            if !c.centre.is_finite()
+                || !c.normal.is_finite()
+                || !c.normal.length().is_normal()
+                || !(c.radius.is_finite() && c.radius > 0.0)
+            {
+                return Err(Error::invalid(format!(
+                    "set_edge_circles: circles[{i}] (edge {}) needs a finite centre, a non-zero normal and a radius > 0",
+                    c.edge
+                )));
+            }
+        }
+        if circles.is_empty() {
+            self.exact_circles.remove(&mesh);
+        } else {
+            self.exact_circles.insert(mesh, circles.to_vec());
+        }
+        self.cache.retain(|k, _| k.1 != mesh);
+        Ok(())
+    }
+
+    /// Forgets the hover history and the previous winner (call when a command starts).
+    pub fn reset_state(&mut self) {
+        self.history.clear();
+        self.last_winner = None;
+    }
+
+    /// Drops the per-mesh caches (they are rebuilt on demand).
+    pub fn clear_caches(&mut self) {
+        self.cache.clear();
+    }
+
+    /// Number of meshes with cached snap features.
+    pub fn cached_mesh_count(&self) -> usize {
+        self.cache.len()
+    }
+
+    /// Recently hovered straight edges, most recent first.
+    pub fn hover_history(&self) -> impl Iterator<Item = (ObjectId, u32)> + '_ {
+        self.history.iter().copied()
+    }
+
+    pub(crate) fn history_snapshot(&self) -> Vec<(ObjectId, u32)> {
+        self.history.iter().copied().collect()
+    }
+
+    pub(crate) fn last_winner(&self) -> Option<SnapIdentity> {
+        self.last_winner
+    }
+
+    /// The snap features of an object's mesh, built on first use.
+    pub(crate) fn features(&mut self, instance: &ObjectInstance) -> Arc<MeshFeatures> {
+        if self.fit_tolerance_used != self.circle_fit_tolerance {
+            self.cache.clear();
+            self.fit_tolerance_used = self.circle_fit_tolerance;
+        }
+        let key = (Arc::as_ptr(&instance.mesh) as usize, instance.mesh_id);
+        if let Some(entry) = self.cache.get(&key) {
+            if entry
+                .mesh
+                .upgrade()
+                .is_some_and(|m| Arc::ptr_eq(&m, &instance.mesh))
+            {
+                return entry.features.clone();
+            }
+        }
+        if self.cache.len() >= 64 {
+            self.cache.retain(|_, e| e.mesh.strong_count() > 0);
+        }
+        let exact = self
+            .exact_circles
+            .get(&instance.mesh_id)
+            .map_or(&[][..], |v| v.as_slice());
+        let features = Arc::new(MeshFeatures::build(
+            &instance.mesh,
+            exact,
+            self.circle_fit_tolerance,
+        ));
+        self.cache.insert(
+            key,
+            CacheEntry {
+                mesh: Arc::downgrade(&instance.mesh),
+                features: features.clone(),
+            },
+        );
+        features
+    }
+
+    /// After a snap: the winner for hysteresis, and the hovered straight edges (nearest first)
+    /// to the front of the history.
+    pub(crate) fn remember(&mut self, winner: Option<SnapIdentity>, hovered: &[(ObjectId, u32)]) {
+        self.last_winner = winner;
+        for &e in hovered.iter().rev() {
+            self.history.retain(|h| *h != e);
+            self.history.push_front(e);
+        }
+        self.history.truncate(HOVER_HISTORY);
+    }
+}

@@ -1,0 +1,687 @@
+//! Gathering the primitives snap candidates are made from: with the trees (the object tree,
+//! then each mesh's vertex, edge, face and feature trees), or by brute force for the oracle.
+//! Both keep exactly the primitives that pass the same exact tests, in the same order.
+
+use std::sync::Arc;
+
+use glam::DVec3;
+
+use super::SnapDesc;
+use super::candidates::Setup;
+use super::context::SnapContext;
+use super::features::MeshFeatures;
+use crate::bvh::{TraversalCounters, boxes_overlap, ray_box_entry, traverse};
+use crate::error::Result;
+use crate::geom;
+use crate::query::{EntityFilter, ObjectFrame, PickRequest, QueryFrame, Ray, RegionShape};
+use crate::scene::{ObjectId, ObjectInstance, Snapshot};
+
+/// A gathered object: its slot and its mesh's features.
+#[derive(Debug, Clone)]
+pub(crate) struct GObject {
+    pub slot: u32,
+    pub features: Arc<MeshFeatures>,
+}
+
+/// A vertex entity within the gather radius (`q`: query frame, cursor at the origin).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct GVertex {
+    pub obj: u32,
+    pub vertex: u32,
+    pub q: DVec3,
+}
+
+/// An edge segment (query frame).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct GSegment {
+    pub obj: u32,
+    pub edge: u32,
+    pub segment: u32,
+    pub ia: u32,
+    pub ib: u32,
+    pub a: DVec3,
+    pub b: DVec3,
+}
+
+/// A triangle (query frame) with its leaf slot, input index and face.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct GTriangle {
+    pub obj: u32,
+    pub triangle: u32,
+    pub face: u32,
+    pub a: DVec3,
+    pub b: DVec3,
+    pub c: DVec3,
+}
+
+/// A feature of an object's mesh (index into [`MeshFeatures::features`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct GFeature {
+    pub obj: u32,
+    pub feature: u32,
+}
+
+/// A special point (query frame).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct GSpecial {
+    pub object: ObjectId,
+    pub index: u32,
+    pub q: DVec3,
+}
+
+/// Everything gathered for one snap call.
+#[derive(Debug, Default)]
+pub(crate) struct Gathered {
+    pub objects: Vec<GObject>,
+    pub vertices: Vec<GVertex>,
+    pub segments: Vec<GSegment>,
+    pub triangles: Vec<GTriangle>,
+    pub features: Vec<GFeature>,
+    /// Segments whose projection onto the working plane comes within the radius of the
+    /// cursor's projection (for apparent intersections).
+    pub line_segments: Vec<GSegment>,
+    pub special: Vec<GSpecial>,
+}
+
+impl Gathered {
+    fn clear(&mut self) {
+        self.objects.clear();
+        self.vertices.clear();
+        self.segments.clear();
+        self.triangles.clear();
+        self.features.clear();
+        self.line_segments.clear();
+        self.special.clear();
+    }
+
+    /// Canonical order, so both gatherings hand identical lists to candidate generation.
+    fn sort(&mut self) {
+        self.vertices.sort_unstable_by_key(|v| (v.obj, v.vertex));
+        self.segments
+            .sort_unstable_by_key(|s| (s.obj, s.edge, s.segment));
+        self.line_segments
+            .sort_unstable_by_key(|s| (s.obj, s.edge, s.segment));
+        self.triangles.sort_unstable_by_key(|t| (t.obj, t.triangle));
+        self.features.sort_unstable_by_key(|f| (f.obj, f.feature));
+        self.special.sort_unstable_by_key(|s| (s.object, s.index));
+    }
+}
+
+/// The pick request whose sphere is the gather region.
+fn region_request(setup: &Setup) -> PickRequest {
+    PickRequest {
+        shape: RegionShape::Sphere,
+        pick_distance: setup.gather_radius,
+        filter: EntityFilter::ALL,
+        object_mask: setup.desc.object_mask,
+        ..PickRequest::default()
+    }
+}
+
+/// The exact tests, shared by both gatherings.
+mod exact {
+    use super::*;
+
+    #[inline]
+    pub fn vertex(q: DVec3, radius: f64) -> bool {
+        q.length() <= radius
+    }
+
+    #[inline]
+    pub fn segment(a: DVec3, b: DVec3, radius: f64) -> bool {
+        geom::closest_point_on_segment(DVec3::ZERO, a, b).0.length() <= radius
+    }
+
+    #[inline]
+    pub fn triangle(a: DVec3, b: DVec3, c: DVec3, radius: f64) -> bool {
+        geom::closest_point_on_triangle(DVec3::ZERO, a, b, c)
+            .0
+            .length()
+            <= radius
+    }
+
+    /// The segment's projection onto the plane within `radius` of the cursor's projection.
+    #[inline]
+    pub fn segment_near_normal_line(a: DVec3, b: DVec3, n: DVec3, radius: f64) -> bool {
+        let flat = |p: DVec3| p - n * p.dot(n);
+        geom::closest_point_on_segment(DVec3::ZERO, flat(a), flat(b))
+            .0
+            .length()
+            <= radius
+    }
+}
+
+fn object_needed(instance: &ObjectInstance, setup: &Setup) -> bool {
+    instance.mask & setup.desc.object_mask != 0
+}
+
+fn prune(radius: f64) -> f64 {
+    radius * radius * (1.0 + 1e-9) + f64::MIN_POSITIVE
+}
+
+/// Accelerated gathering.
+pub(crate) fn gather(
+    snapshot: &Snapshot,
+    setup: &Setup,
+    ctx: &mut SnapContext,
+    counters: &mut TraversalCounters,
+    out: &mut Gathered,
+) {
+    out.clear();
+    let request = region_request(setup);
+    let frame = QueryFrame::new(&request, setup.position);
+    let r = setup.gather_radius;
+    let (lo_w, hi_w) = (setup.position - r, setup.position + r);
+    let tree = &snapshot.tree;
+    let mut slots: Vec<u32> = Vec::new();
+    if setup.need_region {
+        let mut key = prune(r);
+        traverse(
+            &tree.tree,
+            &mut key,
+            counters,
+            |lo, hi| {
+                if boxes_overlap(lo, hi, lo_w, hi_w) {
+                    geom::distance_squared_point_aabb(setup.position, lo, hi)
+                } else {
+                    f64::INFINITY
+                }
+            },
+            |first, count, key| {
+                for i in first..first + count {
+                    let slot = tree.slots[i];
+                    let Some(instance) = snapshot.slot(slot) else {
+                        continue;
+                    };
+                    if !object_needed(instance, setup) {
+                        continue;
+                    }
+                    let d = geom::distance_squared_point_aabb(
+                        setup.position,
+                        instance.world_min,
+                        instance.world_max,
+                    );
+                    if d <= *key {
+                        slots.push(slot);
+                    }
+                }
+            },
+        );
+    }
+    let mut line_slots: Vec<u32> = Vec::new();
+    if let Some(n) = setup.line_normal() {
+        let rr = setup.radius;
+        let o = setup.position;
+        let bound = |lo: DVec3, hi: DVec3| {
+            let (lo, hi) = (lo - rr, hi + rr);
+            let hit = ray_box_entry(o, n.recip(), f64::INFINITY, lo, hi).is_finite()
+                || ray_box_entry(o, (-n).recip(), f64::INFINITY, lo, hi).is_finite();
+            if hit { 0.0 } else { f64::INFINITY }
+        };
+        let mut key = f64::INFINITY;
+        traverse(&tree.tree, &mut key, counters, bound, |first, count, _| {
+            for i in first..first + count {
+                let slot = tree.slots[i];
+                let Some(instance) = snapshot.slot(slot) else {
+                    continue;
+                };
+                if object_needed(instance, setup)
+                    && bound(instance.world_min, instance.world_max) == 0.0
+                {
+                    line_slots.push(slot);
+                }
+            }
+        });
+    }
+    let mut all: Vec<u32> = slots.iter().chain(line_slots.iter()).copied().collect();
+    all.sort_unstable();
+    all.dedup();
+    slots.sort_unstable();
+    line_slots.sort_unstable();
+    for (obj, &slot) in all.iter().enumerate() {
+        let instance = snapshot.slot(slot).expect("gathered slots are live");
+        let features = if setup.need_features || setup.need_segments {
+            ctx.features(instance)
+        } else {
+            Arc::new(MeshFeatures::default())
+        };
+        out.objects.push(GObject {
+            slot,
+            features: features.clone(),
+        });
+        let object = ObjectFrame::new(instance, &frame);
+        let obj = obj as u32;
+        if slots.binary_search(&slot).is_ok() {
+            gather_object(&object, obj, setup, &features, counters, out);
+        }
+        if line_slots.binary_search(&slot).is_ok() {
+            gather_line(instance, &object, obj, setup, counters, out);
+        }
+    }
+    gather_special(snapshot, setup, ctx, false, out);
+    out.sort();
+}
+
+fn gather_object(
+    object: &ObjectFrame<'_>,
+    obj: u32,
+    setup: &Setup,
+    features: &MeshFeatures,
+    counters: &mut TraversalCounters,
+    out: &mut Gathered,
+) {
+    let mesh = &object.instance.mesh;
+    let trees = &mesh.trees;
+    let r = setup.gather_radius;
+    let bound = |lo: DVec3, hi: DVec3| object.region_bound(lo, hi);
+    if setup.need_vertices {
+        let mut key = prune(r);
+        traverse(&trees.vertices, &mut key, counters, bound, |first, n, _| {
+            for i in first..first + n {
+                let v = trees.vertex_points[i];
+                let q = object.vertex(v);
+                if exact::vertex(q, r) {
+                    out.vertices.push(GVertex { obj, vertex: v, q });
+                }
+            }
+        });
+    }
+    if setup.need_segments {
+        let mut key = prune(r);
+        traverse(&trees.edges, &mut key, counters, bound, |first, n, _| {
+            for i in first..first + n {
+                let s = trees.edge_segments[i];
+                let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+                if exact::segment(a, b, r) {
+                    out.segments.push(GSegment {
+                        obj,
+                        edge: s.edge,
+                        segment: s.segment,
+                        ia: s.a,
+                        ib: s.b,
+                        a,
+                        b,
+                    });
+                }
+            }
+        });
+    }
+    if setup.need_faces {
+        let mut key = prune(r);
+        traverse(&trees.faces, &mut key, counters, bound, |first, n, _| {
+            for i in first..first + n {
+                let c = trees.face_corners[i];
+                let (a, b, cc) = (
+                    object.vertex(c[0]),
+                    object.vertex(c[1]),
+                    object.vertex(c[2]),
+                );
+                if exact::triangle(a, b, cc, r) {
+                    let triangle = trees.face_triangles[i];
+                    out.triangles.push(GTriangle {
+                        obj,
+                        triangle,
+                        face: mesh.topology.triangle_faces[triangle as usize],
+                        a,
+                        b,
+                        c: cc,
+                    });
+                }
+            }
+        });
+    }
+    if setup.need_features {
+        let mut key = prune(r);
+        traverse(&features.tree, &mut key, counters, bound, |first, n, _| {
+            for i in first..first + n {
+                out.features.push(GFeature {
+                    obj,
+                    feature: i as u32,
+                });
+            }
+        });
+    }
+}
+
+fn gather_line(
+    instance: &ObjectInstance,
+    object: &ObjectFrame<'_>,
+    obj: u32,
+    setup: &Setup,
+    counters: &mut TraversalCounters,
+    out: &mut Gathered,
+) {
+    let Some(n) = setup.line_normal() else {
+        return;
+    };
+    let trees = &instance.mesh.trees;
+    let r = setup.radius;
+    let origin = object.local_position;
+    let dir = instance.from_world.transform_vector3(n);
+    let m = instance.from_world.matrix3.transpose();
+    let grow =
+        DVec3::new(m.x_axis.length(), m.y_axis.length(), m.z_axis.length()) * r * (1.0 + 1e-9);
+    let (inv_f, inv_b) = (dir.recip(), (-dir).recip());
+    let bound = |lo: DVec3, hi: DVec3| {
+        let (lo, hi) = (lo - grow, hi + grow);
+        let hit = ray_box_entry(origin, inv_f, f64::INFINITY, lo, hi).is_finite()
+            || ray_box_entry(origin, inv_b, f64::INFINITY, lo, hi).is_finite();
+        if hit { 0.0 } else { f64::INFINITY }
+    };
+    let mut key = f64::INFINITY;
+    traverse(
+        &trees.edges,
+        &mut key,
+        counters,
+        bound,
+        |first, count, _| {
+            for i in first..first + count {
+                let s = trees.edge_segments[i];
+                let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+                if exact::segment_near_normal_line(a, b, n, r) {
+                    out.line_segments.push(GSegment {
+                        obj,
+                        edge: s.edge,
+                        segment: s.segment,
+                        ia: s.a,
+                        ib: s.b,
+                        a,
+                        b,
+                    });
+                }
+            }
+        },
+    );
+}
+
+/// World box of a local box under an affine map (exact for the corners).
+fn mapped_box(instance: &ObjectInstance, lo: DVec3, hi: DVec3) -> (DVec3, DVec3) {
+    let mut min = DVec3::INFINITY;
+    let mut max = DVec3::NEG_INFINITY;
+    for k in 0..8 {
+        let p = DVec3::new(
+            if k & 1 == 0 { lo.x } else { hi.x },
+            if k & 2 == 0 { lo.y } else { hi.y },
+            if k & 4 == 0 { lo.z } else { hi.z },
+        );
+        let w = instance.mesh_to_world(p);
+        min = min.min(w);
+        max = max.max(w);
+    }
+    let slack = (min.abs().max(max.abs())) * 1e-12;
+    (min - slack, max + slack)
+}
+
+fn gather_special(
+    snapshot: &Snapshot,
+    setup: &Setup,
+    ctx: &SnapContext,
+    brute_force: bool,
+    out: &mut Gathered,
+) {
+    if !setup.desc.modes.contains(super::SnapMode::Special) {
+        return;
+    }
+    let r = setup.radius;
+    for (id, points) in ctx.special_points.sorted() {
+        let Some(instance) = snapshot.object(id) else {
+            continue;
+        };
+        if !object_needed(instance, setup) {
+            continue;
+        }
+        if !brute_force {
+            let (lo, hi) = mapped_box(instance, points.min, points.max);
+            if geom::distance_squared_point_aabb(setup.position, lo, hi) > prune(r) {
+                continue;
+            }
+        }
+        for (i, p) in points.points.iter().enumerate() {
+            let q = instance.mesh_to_world(*p) - setup.position;
+            if exact::vertex(q, r) {
+                out.special.push(GSpecial {
+                    object: id,
+                    index: i as u32,
+                    q,
+                });
+            }
+        }
+    }
+}
+
+/// Brute-force gathering: every primitive of every visible object through the exact tests.
+pub(crate) fn gather_brute_force(
+    snapshot: &Snapshot,
+    setup: &Setup,
+    ctx: &mut SnapContext,
+    out: &mut Gathered,
+) {
+    out.clear();
+    let request = region_request(setup);
+    let frame = QueryFrame::new(&request, setup.position);
+    let r = setup.gather_radius;
+    let mut obj = 0u32;
+    for (slot, entry) in snapshot.objects.iter().enumerate() {
+        let Some(instance) = entry.as_ref() else {
+            continue;
+        };
+        if !object_needed(instance, setup) {
+            continue;
+        }
+        let features = if setup.need_features || setup.need_segments {
+            ctx.features(instance)
+        } else {
+            Arc::new(MeshFeatures::default())
+        };
+        out.objects.push(GObject {
+            slot: slot as u32,
+            features: features.clone(),
+        });
+        let object = ObjectFrame::new(instance, &frame);
+        let mesh = &instance.mesh;
+        let topology = &mesh.topology;
+        if setup.need_region {
+            if setup.need_vertices {
+                for &v in &topology.vertices {
+                    let q = object.vertex(v);
+                    if exact::vertex(q, r) {
+                        out.vertices.push(GVertex { obj, vertex: v, q });
+                    }
+                }
+            }
+            if setup.need_segments {
+                for e in 0..topology.edge_count() {
+                    for (k, w) in topology.edge(e).windows(2).enumerate() {
+                        let (a, b) = (object.vertex(w[0]), object.vertex(w[1]));
+                        if exact::segment(a, b, r) {
+                            out.segments.push(GSegment {
+                                obj,
+                                edge: e as u32,
+                                segment: k as u32,
+                                ia: w[0],
+                                ib: w[1],
+                                a,
+                                b,
+                            });
+                        }
+                    }
+                }
+            }
+            if setup.need_faces {
+                let trees = &mesh.trees;
+                for (i, c) in trees.face_corners.iter().enumerate() {
+                    let (a, b, cc) = (
+                        object.vertex(c[0]),
+                        object.vertex(c[1]),
+                        object.vertex(c[2]),
+                    );
+                    if exact::triangle(a, b, cc, r) {
+                        let triangle = trees.face_triangles[i];
+                        out.triangles.push(GTriangle {
+                            obj,
+                            triangle,
+                            face: topology.triangle_faces[triangle as usize],
+                            a,
+                            b,
+                            c: cc,
+                        });
+                    }
+                }
+            }
+            if setup.need_features {
+                for i in 0..features.features.len() {
+                    out.features.push(GFeature {
+                        obj,
+                        feature: i as u32,
+                    });
+                }
+            }
+        }
+        if let Some(n) = setup.line_normal() {
+            for e in 0..topology.edge_count() {
+                for (k, w) in topology.edge(e).windows(2).enumerate() {
+                    let (a, b) = (object.vertex(w[0]), object.vertex(w[1]));
+                    if exact::segment_near_normal_line(a, b, n, setup.radius) {
+                        out.line_segments.push(GSegment {
+                            obj,
+                            edge: e as u32,
+                            segment: k as u32,
+                            ia: w[0],
+                            ib: w[1],
+                            a,
+                            b,
+                        });
+                    }
+                }
+            }
+        }
+        obj += 1;
+    }
+    gather_special(snapshot, setup, ctx, true, out);
+    out.sort();
+}
+
+/// First surface point along a ray (objects visible to the mask), world space.
+fn first_surface_point(
+    snapshot: &Snapshot,
+    ray: &Ray,
+    object_mask: u32,
+    counters: &mut TraversalCounters,
+) -> Option<DVec3> {
+    let dir = ray.direction.normalize();
+    let t_max = ray.max_distance;
+    let origin = ray.origin;
+    let inv = dir.recip();
+    let tree = &snapshot.tree;
+    let mut best_t = t_max;
+    let mut found = false;
+    let mut inner = TraversalCounters::default();
+    traverse(
+        &tree.tree,
+        &mut best_t,
+        counters,
+        |lo, hi| ray_box_entry(origin, inv, t_max, lo, hi),
+        |first, count, best_t| {
+            for i in first..first + count {
+                let Some(instance) = snapshot.slot(tree.slots[i]) else {
+                    continue;
+                };
+                if instance.mask & object_mask == 0 {
+                    continue;
+                }
+                let lo = instance.from_world.transform_point3(origin);
+                let ld = instance.from_world.transform_vector3(dir);
+                let linv = ld.recip();
+                let mesh = &instance.mesh;
+                let trees = &mesh.trees;
+                let limit = *best_t;
+                let mut local_best = limit;
+                traverse(
+                    &trees.faces,
+                    &mut local_best,
+                    &mut inner,
+                    |a, b| ray_box_entry(lo, linv, limit, a, b),
+                    |f, c, lb| {
+                        for k in f..f + c {
+                            let t3 = trees.face_corners[k];
+                            let p = |j: u32| mesh.positions[j as usize].as_dvec3();
+                            if let Some(t) =
+                                geom::ray_triangle(lo, ld, p(t3[0]), p(t3[1]), p(t3[2]), 0.0, *lb)
+                            {
+                                if t < *lb {
+                                    *lb = t;
+                                }
+                            }
+                        }
+                    },
+                );
+                if local_best < *best_t {
+                    *best_t = local_best;
+                    found = true;
+                }
+            }
+        },
+    );
+    counters.nodes_visited += inner.nodes_visited;
+    counters.exact_tests += inner.exact_tests;
+    found.then(|| origin + dir * best_t)
+}
+
+pub(crate) fn ray_position(
+    snapshot: &Snapshot,
+    desc: &SnapDesc,
+    ray: &Ray,
+    counters: &mut TraversalCounters,
+) -> Result<Option<DVec3>> {
+    desc.validate()?;
+    ray.validate()?;
+    if let Some(p) = first_surface_point(snapshot, ray, desc.object_mask, counters) {
+        return Ok(Some(p));
+    }
+    let dir = ray.direction.normalize();
+    if let Some(wp) = &desc.working_plane {
+        let (_, _, n) = wp.axes();
+        let denom = dir.dot(n);
+        if denom.abs() > 1e-12 {
+            let t = (wp.origin - ray.origin).dot(n) / denom;
+            if t >= 0.0 && t <= ray.max_distance {
+                return Ok(Some(ray.origin + dir * t));
+            }
+        }
+    }
+    // Wireframes and point clouds: the nearest vertex or edge near the ray.
+    let far = snapshot.tree.tree.nodes.first().map(|root| {
+        let lo = root.aabb.min.as_dvec3();
+        let hi = root.aabb.max.as_dvec3();
+        let mut d = 0.0f64;
+        for k in 0..8 {
+            let c = DVec3::new(
+                if k & 1 == 0 { lo.x } else { hi.x },
+                if k & 2 == 0 { lo.y } else { hi.y },
+                if k & 4 == 0 { lo.z } else { hi.z },
+            );
+            d = d.max((c - ray.origin).dot(dir));
+        }
+        d
+    });
+    let Some(far) = far else {
+        return Ok(None);
+    };
+    let Ok(generous) = desc.world_tolerance(ray.origin + dir * far.max(0.0)) else {
+        return Ok(None);
+    };
+    let request = PickRequest {
+        pick_distance: generous,
+        filter: EntityFilter::VERTEX | EntityFilter::EDGE,
+        object_mask: desc.object_mask,
+        ..PickRequest::default()
+    };
+    let mut scratch = crate::query::QueryScratch::default();
+    let hit = crate::query::pick_ray(snapshot, &request, ray, &mut scratch)?;
+    counters.nodes_visited += scratch.counters.nodes_visited;
+    counters.exact_tests += scratch.counters.exact_tests;
+    Ok(hit.and_then(|h| {
+        let tol = desc.world_tolerance(h.point).ok()?;
+        (h.distance <= tol).then_some(h.point)
+    }))
+}

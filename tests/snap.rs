@@ -1,0 +1,1182 @@
+//! Snapping: CAD-like fixtures with the expected snap per cursor position and mode (including
+//! the FreeCAD report cases), and property tests against the brute-force snap oracle.
+
+use std::f64::consts::{PI, TAU};
+use std::sync::Arc;
+
+use glam::{DAffine3, DMat4, DQuat, DVec2, DVec3, DVec4};
+use pickcube::snap::{
+    SnapCamera, SnapContext, SnapDesc, SnapGuide, SnapMode, SnapModes, SnapPriority, SnapRule,
+    ToleranceUnit, WorkingPlane, snap_brute_force, snap_candidates,
+};
+use pickcube::{
+    Cursor, EdgeCircle, EntityKind, ErrorKind, MeshDesc, MeshId, ObjectId, PickRequest, Polylines,
+    Positions, Ray, Scene, Snap, Snapshot,
+};
+use proptest::prelude::*;
+
+// ---------------------------------------------------------------------------------------------
+// Fixtures
+
+fn flat(points: &[DVec3]) -> Vec<f64> {
+    points.iter().flat_map(|p| [p.x, p.y, p.z]).collect()
+}
+
+/// Polylines from lists of point indices.
+fn polylines(lines: &[Vec<u32>]) -> (Vec<u32>, Vec<u32>) {
+    let mut offsets = vec![0u32];
+    let mut indices = Vec::new();
+    for l in lines {
+        indices.extend_from_slice(l);
+        offsets.push(indices.len() as u32);
+    }
+    (offsets, indices)
+}
+
+fn add_mesh(
+    scene: &mut Scene,
+    points: &[DVec3],
+    triangles: &[u32],
+    edges: Option<&[Vec<u32>]>,
+) -> MeshId {
+    let data = flat(points);
+    let desc = MeshDesc::new(Positions::packed_f64(&data), triangles);
+    match edges {
+        Some(lines) => {
+            let (offsets, indices) = polylines(lines);
+            scene
+                .add_mesh(&desc.with_edges(Polylines {
+                    offsets: &offsets,
+                    indices: &indices,
+                }))
+                .expect("valid mesh")
+        }
+        None => scene.add_mesh(&desc).expect("valid mesh"),
+    }
+}
+
+/// A 10 × 10 × 2 plate with a round through hole of radius 2 at (5, 5), `n` segments
+/// (a multiple of 8 so the outer corners are vertices). Closed solid, derived topology.
+fn plate_with_hole(n: usize) -> (Vec<DVec3>, Vec<u32>) {
+    assert!(n % 8 == 0);
+    let c = DVec2::new(5.0, 5.0);
+    let mut pts = Vec::new();
+    for z in [0.0, 2.0] {
+        for i in 0..n {
+            let a = TAU * i as f64 / n as f64;
+            let d = DVec2::new(a.cos(), a.sin());
+            pts.push((c + d * 2.0).extend(z));
+            // Outer square point on the same ray: scale so that max(|x|, |y|) = 5.
+            let s = 5.0 / d.x.abs().max(d.y.abs());
+            pts.push((c + d * s).extend(z));
+        }
+    }
+    let inner = |z: usize, i: usize| (z * 2 * n + 2 * (i % n)) as u32;
+    let outer = |z: usize, i: usize| (z * 2 * n + 2 * (i % n) + 1) as u32;
+    let mut tris = Vec::new();
+    for i in 0..n {
+        let j = i + 1;
+        // Top (z = 2, normal +z) and bottom (normal -z) annulus quads.
+        tris.extend([inner(1, i), outer(1, i), outer(1, j)]);
+        tris.extend([inner(1, i), outer(1, j), inner(1, j)]);
+        tris.extend([inner(0, i), outer(0, j), outer(0, i)]);
+        tris.extend([inner(0, i), inner(0, j), outer(0, j)]);
+        // Outer wall (normal outward) and hole wall (normal towards the axis).
+        tris.extend([outer(0, i), outer(0, j), outer(1, j)]);
+        tris.extend([outer(0, i), outer(1, j), outer(1, i)]);
+        tris.extend([inner(0, i), inner(1, j), inner(0, j)]);
+        tris.extend([inner(0, i), inner(1, i), inner(1, j)]);
+    }
+    (pts, tris)
+}
+
+/// A flat L profile in z = 0: (0,0) (4,0) (4,1) (1,1) (1,4) (0,4).
+fn l_profile() -> (Vec<DVec3>, Vec<u32>) {
+    let pts = [
+        (0.0, 0.0),
+        (4.0, 0.0),
+        (4.0, 1.0),
+        (1.0, 1.0),
+        (1.0, 4.0),
+        (0.0, 4.0),
+    ]
+    .map(|(x, y)| DVec3::new(x, y, 0.0))
+    .to_vec();
+    (pts, vec![0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5])
+}
+
+/// A closed cylinder of radius 1 from z = 0 to z = 2 around the z axis, `n` segments, caps
+/// fanned from a rim vertex (no centre vertex). Returns points, triangles and the CAD
+/// exporter's edges (top circle, bottom circle, seam).
+fn cylinder(n: usize) -> (Vec<DVec3>, Vec<u32>, Vec<Vec<u32>>) {
+    let mut pts = Vec::new();
+    for z in [0.0, 2.0] {
+        for i in 0..n {
+            let a = TAU * i as f64 / n as f64;
+            pts.push(DVec3::new(a.cos(), a.sin(), z));
+        }
+    }
+    let b = |i: usize| (i % n) as u32;
+    let t = |i: usize| (n + i % n) as u32;
+    let mut tris = Vec::new();
+    for i in 0..n {
+        tris.extend([b(i), b(i + 1), t(i + 1)]);
+        tris.extend([b(i), t(i + 1), t(i)]);
+    }
+    for i in 1..n - 1 {
+        tris.extend([t(0), t(i), t(i + 1)]);
+        tris.extend([b(0), b(i + 1), b(i)]);
+    }
+    let top: Vec<u32> = (0..=n).map(t).collect();
+    let bottom: Vec<u32> = (0..=n).map(b).collect();
+    (pts, tris, vec![top, bottom, vec![b(0), t(0)]])
+}
+
+/// A 2D sketch in z = 0 (no triangles): a zigzag polyline (0,0) (2,0) (2,2) (4,2), a
+/// vertical line x = 1.5 from y = -1 to y = 3 crossing it, and a 90° arc of radius 2 around
+/// (10, 0) in three segments.
+fn sketch() -> (Vec<DVec3>, Vec<Vec<u32>>) {
+    let mut pts = vec![
+        DVec3::new(0.0, 0.0, 0.0),
+        DVec3::new(2.0, 0.0, 0.0),
+        DVec3::new(2.0, 2.0, 0.0),
+        DVec3::new(4.0, 2.0, 0.0),
+        DVec3::new(1.5, -1.0, 0.0),
+        DVec3::new(1.5, 3.0, 0.0),
+    ];
+    for k in 0..=3 {
+        let a = PI / 2.0 * k as f64 / 3.0;
+        pts.push(DVec3::new(10.0 + 2.0 * a.cos(), 2.0 * a.sin(), 0.0));
+    }
+    (pts, vec![vec![0, 1, 2, 3], vec![4, 5], vec![6, 7, 8, 9]])
+}
+
+/// Right-handed view matrix (OpenGL convention).
+fn look_at(eye: DVec3, target: DVec3, up: DVec3) -> DMat4 {
+    let f = (target - eye).normalize();
+    let s = f.cross(up).normalize();
+    let u = s.cross(f);
+    DMat4::from_cols(
+        DVec4::new(s.x, u.x, -f.x, 0.0),
+        DVec4::new(s.y, u.y, -f.y, 0.0),
+        DVec4::new(s.z, u.z, -f.z, 0.0),
+        DVec4::new(-s.dot(eye), -u.dot(eye), f.dot(eye), 1.0),
+    )
+}
+
+/// OpenGL perspective projection.
+fn perspective_gl(fovy: f64, aspect: f64, near: f64, far: f64) -> DMat4 {
+    let f = 1.0 / (fovy * 0.5).tan();
+    DMat4::from_cols(
+        DVec4::new(f / aspect, 0.0, 0.0, 0.0),
+        DVec4::new(0.0, f, 0.0, 0.0),
+        DVec4::new(0.0, 0.0, (far + near) / (near - far), -1.0),
+        DVec4::new(0.0, 0.0, 2.0 * far * near / (near - far), 0.0),
+    )
+}
+
+/// OpenGL orthographic projection.
+fn ortho_gl(l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> DMat4 {
+    DMat4::from_cols(
+        DVec4::new(2.0 / (r - l), 0.0, 0.0, 0.0),
+        DVec4::new(0.0, 2.0 / (t - b), 0.0, 0.0),
+        DVec4::new(0.0, 0.0, -2.0 / (f - n), 0.0),
+        DVec4::new(
+            -(r + l) / (r - l),
+            -(t + b) / (t - b),
+            -(f + n) / (f - n),
+            1.0,
+        ),
+    )
+}
+
+fn world_desc(modes: SnapModes, tolerance: f64) -> SnapDesc {
+    SnapDesc {
+        modes,
+        tolerance,
+        ..SnapDesc::default()
+    }
+}
+
+fn cursor() -> Cursor {
+    Cursor::new(PickRequest::default()).expect("cursor")
+}
+
+fn snap_at(snapshot: &Snapshot, desc: &SnapDesc, p: DVec3, ctx: &mut SnapContext) -> Option<Snap> {
+    cursor().snap(snapshot, p, desc, ctx).expect("valid snap")
+}
+
+fn assert_close(a: DVec3, b: DVec3, tol: f64) {
+    assert!(
+        a.distance(b) <= tol,
+        "{a} differs from {b} by {}",
+        a.distance(b)
+    );
+}
+
+fn modes(list: &[SnapMode]) -> SnapModes {
+    list.iter()
+        .fold(SnapModes::NONE, |m, &x| m | SnapModes::from(x))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Box with a hole
+
+#[test]
+fn plate_with_hole_snaps_to_hole_centre_corner_and_edge_midpoint() {
+    let (pts, tris) = plate_with_hole(16);
+    let mut scene = Scene::new();
+    let mesh = add_mesh(&mut scene, &pts, &tris, None);
+    scene.add_object(mesh, DAffine3::IDENTITY, 7).unwrap();
+    let snapshot = scene.commit();
+    let mut ctx = SnapContext::new();
+    let desc = world_desc(SnapModes::ALL, 0.3);
+
+    // Near the hole's centre on the top: CENTER (circle centre, or the annulus centroid, at
+    // the same point); nothing else is within the tolerance.
+    let s = snap_at(&snapshot, &desc, DVec3::new(5.1, 4.95, 2.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Center);
+    assert_close(s.point, DVec3::new(5.0, 5.0, 2.0), 1e-5);
+
+    // Only circle centres: the top circle wins, with its guide circle.
+    let mut ctx = SnapContext::new();
+    let center_only = world_desc(modes(&[SnapMode::Center]), 0.3);
+    let mut out = Vec::new();
+    snap_candidates(
+        &snapshot,
+        &center_only,
+        DVec3::new(5.1, 4.95, 2.0),
+        &mut ctx,
+        &mut Default::default(),
+        &mut out,
+    )
+    .unwrap();
+    let circle = out
+        .iter()
+        .find(|c| c.hits[0].unwrap().kind == EntityKind::Edge)
+        .expect("the hole's top circle is recognised");
+    match circle.guide {
+        SnapGuide::Circle {
+            centre,
+            normal,
+            radius,
+        } => {
+            assert_close(centre, DVec3::new(5.0, 5.0, 2.0), 1e-5);
+            assert!((radius - 2.0).abs() < 1e-5);
+            assert!(normal.z > 0.999);
+        }
+        g => panic!("expected a circle guide, got {g:?}"),
+    }
+
+    // Corner: ENDPOINT.
+    let s = snap_at(&snapshot, &desc, DVec3::new(9.9, 9.85, 2.05), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Endpoint);
+    assert_close(s.point, DVec3::new(10.0, 10.0, 2.0), 1e-6);
+    assert_eq!(s.hits[0].unwrap().user_data, 7);
+
+    // Midpoint of the top front edge (0,0,2)-(10,0,2).
+    let s = snap_at(&snapshot, &desc, DVec3::new(5.2, 0.1, 2.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Midpoint);
+    assert_close(s.point, DVec3::new(5.0, 0.0, 2.0), 1e-6);
+
+    // On the top face away from everything: NEAR_FACE.
+    let s = snap_at(&snapshot, &desc, DVec3::new(2.0, 7.5, 2.1), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::NearFace);
+    assert_close(s.point, DVec3::new(2.0, 7.5, 2.0), 1e-9);
+    assert!(s.hits[0].unwrap().normal.z > 0.999);
+}
+
+// ---------------------------------------------------------------------------------------------
+// L profile
+
+#[test]
+fn l_profile_centroid_endpoint_midpoint_and_extension() {
+    let (pts, tris) = l_profile();
+    let mut scene = Scene::new();
+    let mesh = add_mesh(&mut scene, &pts, &tris, None);
+    let object = scene.add_object(mesh, DAffine3::IDENTITY, 1).unwrap();
+    let snapshot = scene.commit();
+    let mut ctx = SnapContext::new();
+    let desc = world_desc(SnapModes::ALL, 0.2);
+
+    // The L's centroid (9.5/7, 9.5/7) lies in the notch, off the face: CENTER still finds it.
+    let centroid = DVec3::new(9.5 / 7.0, 9.5 / 7.0, 0.0);
+    let s = snap_at(
+        &snapshot,
+        &desc,
+        centroid + DVec3::new(0.05, -0.04, 0.1),
+        &mut ctx,
+    )
+    .unwrap();
+    assert_eq!(s.mode, SnapMode::Center);
+    assert_close(s.point, centroid, 1e-6);
+    let hit = s.hits[0].unwrap();
+    assert_eq!((hit.kind, hit.object), (EntityKind::Face, object));
+
+    // The inner corner.
+    let s = snap_at(&snapshot, &desc, DVec3::new(1.1, 1.05, 0.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Endpoint);
+    assert_close(s.point, DVec3::new(1.0, 1.0, 0.0), 1e-9);
+
+    // Midpoint of the short edge (4,0)-(4,1).
+    let s = snap_at(&snapshot, &desc, DVec3::new(4.05, 0.6, 0.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Midpoint);
+    assert_close(s.point, DVec3::new(4.0, 0.5, 0.0), 1e-9);
+
+    // Extension beyond an end point: hover the bottom edge, then move past (4, 0).
+    let mut ctx = SnapContext::new();
+    snap_at(&snapshot, &desc, DVec3::new(3.0, 0.05, 0.0), &mut ctx).unwrap();
+    let s = snap_at(&snapshot, &desc, DVec3::new(6.0, 0.07, 0.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Extension);
+    assert_close(s.point, DVec3::new(6.0, 0.0, 0.0), 1e-9);
+    match s.guide {
+        SnapGuide::Line { from, to } => {
+            assert_close(from, DVec3::new(4.0, 0.0, 0.0), 1e-9);
+            assert_close(to, s.point, 1e-12);
+        }
+        g => panic!("expected a line guide, got {g:?}"),
+    }
+    // A fresh context has no history: nothing there.
+    assert!(
+        snap_at(
+            &snapshot,
+            &desc,
+            DVec3::new(6.0, 0.07, 0.0),
+            &mut SnapContext::new()
+        )
+        .is_none()
+    );
+
+    // Just past the end with ENDPOINT off: the extension is found without history.
+    let no_end = SnapDesc {
+        modes: modes(&[SnapMode::Extension, SnapMode::NearEdge]),
+        ..desc
+    };
+    let s = snap_at(
+        &snapshot,
+        &no_end,
+        DVec3::new(4.15, -0.03, 0.0),
+        &mut SnapContext::new(),
+    )
+    .unwrap();
+    assert_eq!(s.mode, SnapMode::Extension);
+    assert_close(s.point, DVec3::new(4.15, 0.0, 0.0), 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Cylinders
+
+#[test]
+fn cylinder_centre_and_angle_at_several_tessellations() {
+    for n in [8usize, 16, 24, 64] {
+        for explicit in [true, false] {
+            let (pts, tris, edges) = cylinder(n);
+            let mut scene = Scene::new();
+            let mesh = add_mesh(&mut scene, &pts, &tris, explicit.then_some(&edges[..]));
+            scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+            let snapshot = scene.commit();
+            let mut ctx = SnapContext::new();
+            let desc = world_desc(SnapModes::ALL, 0.1);
+            let s = snap_at(&snapshot, &desc, DVec3::new(0.04, -0.03, 2.02), &mut ctx)
+                .unwrap_or_else(|| panic!("n = {n}, explicit = {explicit}: no snap"));
+            assert_eq!(s.mode, SnapMode::Center, "n = {n}, explicit = {explicit}");
+            assert_close(s.point, DVec3::new(0.0, 0.0, 2.0), 1e-6);
+            let kind = s.hits[0].unwrap().kind;
+            if explicit || n >= 16 {
+                // The top circle is one polyline: the circle centre (or the cap centroid at
+                // the same point) wins.
+                let mut out = Vec::new();
+                snap_candidates(
+                    &snapshot,
+                    &world_desc(modes(&[SnapMode::Center]), 0.1),
+                    DVec3::new(0.04, -0.03, 2.02),
+                    &mut ctx,
+                    &mut Default::default(),
+                    &mut out,
+                )
+                .unwrap();
+                assert!(
+                    out.iter()
+                        .any(|c| c.hits[0].unwrap().kind == EntityKind::Edge),
+                    "n = {n}, explicit = {explicit}: circle not recognised"
+                );
+            } else {
+                // Coarse derived topology splits the rim at every vertex: the cap's centroid
+                // still gives the centre.
+                assert_eq!(kind, EntityKind::Face, "n = {n}");
+            }
+
+            // 30° on the top circle: ANGLE (for 24 segments 30° is also a vertex).
+            if explicit || n >= 16 {
+                let p30 = DVec3::new(30f64.to_radians().cos(), 30f64.to_radians().sin(), 2.0);
+                let s = snap_at(
+                    &snapshot,
+                    &world_desc(SnapModes::ALL, 0.05),
+                    p30 + DVec3::new(0.01, 0.0, 0.01),
+                    &mut ctx,
+                );
+                let s = s.unwrap_or_else(|| panic!("n = {n}: nothing at 30°"));
+                if n == 24 {
+                    assert!(matches!(s.mode, SnapMode::Endpoint | SnapMode::Angle));
+                } else {
+                    assert_eq!(s.mode, SnapMode::Angle, "n = {n}, explicit = {explicit}");
+                    assert_eq!(s.index, 30);
+                    assert_close(s.point, p30, 1e-6);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn moved_cylinder_centre_follows_the_transform() {
+    let (pts, tris, edges) = cylinder(32);
+    let mut scene = Scene::new();
+    let mesh = add_mesh(&mut scene, &pts, &tris, Some(&edges));
+    let t = DAffine3::from_scale_rotation_translation(
+        DVec3::splat(3.0),
+        DQuat::from_rotation_x(PI / 2.0),
+        DVec3::new(100.0, -50.0, 7.0),
+    );
+    let object = scene.add_object(mesh, t, 0).unwrap();
+    let snapshot = scene.commit();
+    let mut ctx = SnapContext::new();
+    let centre = t.transform_point3(DVec3::new(0.0, 0.0, 2.0));
+    let desc = world_desc(modes(&[SnapMode::Center]), 0.2);
+    let s = snap_at(
+        &snapshot,
+        &desc,
+        centre + DVec3::new(0.05, 0.05, 0.0),
+        &mut ctx,
+    )
+    .unwrap();
+    assert_close(s.point, centre, 1e-4);
+    // Move it: the cached features are reused, the centre moves.
+    let t2 = DAffine3::from_translation(DVec3::new(0.0, 0.0, 10.0)) * t;
+    scene.set_transform(object, t2).unwrap();
+    let snapshot = scene.commit();
+    let centre2 = t2.transform_point3(DVec3::new(0.0, 0.0, 2.0));
+    let s = snap_at(
+        &snapshot,
+        &desc,
+        centre2 + DVec3::new(0.0, 0.1, 0.0),
+        &mut ctx,
+    )
+    .unwrap();
+    assert_close(s.point, centre2, 1e-4);
+    assert_eq!(ctx.cached_mesh_count(), 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sketch: FreeCAD report cases
+
+fn sketch_scene() -> (Arc<Snapshot>, ObjectId, MeshId) {
+    let (pts, lines) = sketch();
+    let mut scene = Scene::new();
+    let mesh = add_mesh(&mut scene, &pts, &[], Some(&lines));
+    let object = scene.add_object(mesh, DAffine3::IDENTITY, 3).unwrap();
+    (scene.commit(), object, mesh)
+}
+
+#[test]
+fn midpoint_wins_over_near_even_when_near_is_first_in_the_order() {
+    // FreeCAD #15017: "Snap to midpoint does not work if near snap is active".
+    let (snapshot, _, _) = sketch_scene();
+    let mut ctx = SnapContext::new();
+    let cursor_at = DVec3::new(1.03, 0.02, 0.0);
+    for priority in [
+        SnapPriority::default(),
+        SnapPriority::from_order(&[SnapMode::NearEdge, SnapMode::NearFace]).unwrap(),
+    ] {
+        let desc = SnapDesc {
+            priority,
+            ..world_desc(SnapModes::ALL, 0.1)
+        };
+        let mut out = Vec::new();
+        let s = snap_candidates(
+            &snapshot,
+            &desc,
+            cursor_at,
+            &mut ctx,
+            &mut Default::default(),
+            &mut out,
+        )
+        .unwrap()
+        .unwrap();
+        assert_eq!(s.mode, SnapMode::Midpoint);
+        assert_close(s.point, DVec3::new(1.0, 0.0, 0.0), 1e-12);
+        assert_eq!(s.index, 0, "segment 0 of the zigzag");
+        let near = out.iter().find(|c| c.mode == SnapMode::NearEdge).unwrap();
+        assert!(near.distance < s.distance, "near is nearer");
+        assert_eq!(near.rule, SnapRule::PreciseOverNear);
+        assert!(out[0].winner && !near.winner);
+    }
+}
+
+#[test]
+fn intersection_of_two_crossing_edges() {
+    let (snapshot, object, _) = sketch_scene();
+    let mut ctx = SnapContext::new();
+    let desc = world_desc(SnapModes::ALL, 0.1);
+    let s = snap_at(&snapshot, &desc, DVec3::new(1.52, 0.03, 0.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Intersection);
+    assert_eq!(s.index, 0);
+    assert_close(s.point, DVec3::new(1.5, 0.0, 0.0), 1e-12);
+    let (a, b) = (s.hits[0].unwrap(), s.hits[1].unwrap());
+    assert_eq!((a.object, b.object), (object, object));
+    let mut edges = [a.element, b.element];
+    edges.sort();
+    assert_eq!(edges, [0, 1]);
+}
+
+#[test]
+fn perpendicular_foot_from_the_reference_point() {
+    let (snapshot, _, _) = sketch_scene();
+    let mut ctx = SnapContext::new();
+    let desc = SnapDesc {
+        reference: Some(DVec3::new(0.5, 1.5, 0.0)),
+        ..world_desc(SnapModes::ALL, 0.1)
+    };
+    let s = snap_at(&snapshot, &desc, DVec3::new(1.53, 1.54, 0.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Perpendicular);
+    assert_close(s.point, DVec3::new(1.5, 1.5, 0.0), 1e-12);
+    assert_eq!(s.hits[0].unwrap().element, 1);
+    assert_eq!(
+        s.guide,
+        SnapGuide::Line {
+            from: DVec3::new(0.5, 1.5, 0.0),
+            to: s.point
+        }
+    );
+}
+
+#[test]
+fn arc_centre_on_a_coarse_tessellation() {
+    // A 90° arc in three segments (30° each).
+    let (snapshot, _, _) = sketch_scene();
+    let mut ctx = SnapContext::new();
+    let desc = world_desc(SnapModes::ALL, 0.1);
+    let s = snap_at(&snapshot, &desc, DVec3::new(10.03, 0.05, 0.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Center);
+    // f32 storage: the fitted centre is exact to single precision.
+    assert_close(s.point, DVec3::new(10.0, 0.0, 0.0), 1e-6);
+    assert_eq!(s.hits[0].unwrap().element, 2);
+    // The arc's midpoint (45°) lies on the true arc, not on the chord.
+    let mid = DVec3::new(10.0 + 2.0 * (PI / 4.0).cos(), 2.0 * (PI / 4.0).sin(), 0.0);
+    let s = snap_at(&snapshot, &desc, mid + DVec3::new(0.02, 0.0, 0.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Midpoint);
+    assert_close(s.point, mid, 1e-6);
+    // 45° is also an angle point; with MIDPOINT off, ANGLE gives the same point.
+    let s = snap_at(
+        &snapshot,
+        &world_desc(modes(&[SnapMode::Angle, SnapMode::NearEdge]), 0.1),
+        mid + DVec3::new(0.02, 0.0, 0.0),
+        &mut ctx,
+    )
+    .unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Angle, 45));
+    assert_close(s.point, mid, 1e-6);
+    // Angle points outside the arc's span are not offered (270° lies below the arc).
+    let p270 = DVec3::new(10.0, -2.0, 0.0);
+    assert!(snap_at(&snapshot, &desc, p270, &mut ctx).is_none());
+}
+
+#[test]
+fn exact_circle_data_replaces_the_fit() {
+    // Two segments (too coarse to fit) of an arc of radius 2 about (10, 0).
+    let pts = [
+        DVec3::new(12.0, 0.0, 0.0),
+        DVec3::new(10.0 + 2.0 * (PI / 3.0).cos(), 2.0 * (PI / 3.0).sin(), 0.0),
+        DVec3::new(
+            10.0 + 2.0 * (2.0 * PI / 3.0).cos(),
+            2.0 * (2.0 * PI / 3.0).sin(),
+            0.0,
+        ),
+    ];
+    let mut scene = Scene::new();
+    let mesh = add_mesh(&mut scene, &pts, &[], Some(&[vec![0, 1, 2]]));
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let snapshot = scene.commit();
+    let desc = world_desc(modes(&[SnapMode::Center]), 0.1);
+    let mut ctx = SnapContext::new();
+    let at = DVec3::new(10.02, 0.03, 0.0);
+    assert!(snap_at(&snapshot, &desc, at, &mut ctx).is_none());
+    ctx.set_edge_circles(
+        mesh,
+        &[EdgeCircle {
+            edge: 0,
+            centre: DVec3::new(10.0, 0.0, 0.0),
+            normal: DVec3::Z,
+            radius: 2.0,
+        }],
+    )
+    .unwrap();
+    let s = snap_at(&snapshot, &desc, at, &mut ctx).unwrap();
+    assert_close(s.point, DVec3::new(10.0, 0.0, 0.0), 1e-6);
+    let bad = ctx.set_edge_circles(
+        mesh,
+        &[EdgeCircle {
+            edge: 0,
+            centre: DVec3::ZERO,
+            normal: DVec3::ZERO,
+            radius: 1.0,
+        }],
+    );
+    assert_eq!(bad.unwrap_err().kind(), ErrorKind::InvalidArgument);
+}
+
+#[test]
+fn apparent_intersection_in_the_working_plane() {
+    // Line A in z = 0, line B one unit above, crossing A in plan view at (2, 5).
+    let pts = [
+        DVec3::new(0.0, 5.0, 0.0),
+        DVec3::new(5.0, 5.0, 0.0),
+        DVec3::new(2.0, 4.0, 1.0),
+        DVec3::new(2.0, 6.0, 1.0),
+    ];
+    let mut scene = Scene::new();
+    let mesh = add_mesh(&mut scene, &pts, &[], Some(&[vec![0, 1], vec![2, 3]]));
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let snapshot = scene.commit();
+    let mut ctx = SnapContext::new();
+    let desc = SnapDesc {
+        working_plane: Some(WorkingPlane::xy(0.0)),
+        ..world_desc(SnapModes::ALL, 0.1)
+    };
+    let s = snap_at(&snapshot, &desc, DVec3::new(2.03, 5.02, 0.0), &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Intersection, 1));
+    assert_close(s.point, DVec3::new(2.0, 5.0, 0.0), 1e-12);
+    assert_close(s.hits[1].unwrap().point, DVec3::new(2.0, 5.0, 1.0), 1e-12);
+    // Without apparent intersections: the nearest point of line A.
+    let off = SnapDesc {
+        apparent_intersections: false,
+        ..desc
+    };
+    let s = snap_at(&snapshot, &off, DVec3::new(2.03, 5.02, 0.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::NearEdge);
+}
+
+#[test]
+fn parallel_ortho_polar_grid_and_special_points() {
+    let (snapshot, object, _) = sketch_scene();
+    let mut ctx = SnapContext::new();
+    let reference = DVec3::new(5.0, 5.0, 0.0);
+
+    // Parallel to the vertical line x = 1.5 through the reference, after hovering it.
+    let desc = SnapDesc {
+        reference: Some(reference),
+        ..world_desc(modes(&[SnapMode::Parallel, SnapMode::NearEdge]), 0.1)
+    };
+    snap_at(&snapshot, &desc, DVec3::new(1.52, 2.5, 0.0), &mut ctx).unwrap();
+    let s = snap_at(&snapshot, &desc, DVec3::new(5.04, 7.0, 0.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Parallel);
+    assert_close(s.point, DVec3::new(5.0, 7.0, 0.0), 1e-12);
+    assert_eq!(s.hits[0].unwrap().element, 1);
+
+    // Ortho: along world y through the reference.
+    let desc = SnapDesc {
+        reference: Some(reference),
+        ..world_desc(modes(&[SnapMode::Ortho, SnapMode::Polar]), 0.1)
+    };
+    let s = snap_at(&snapshot, &desc, DVec3::new(5.05, 9.0, 0.0), &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Ortho, 1));
+    assert_close(s.point, DVec3::new(5.0, 9.0, 0.0), 1e-12);
+    // Polar: the 45° line.
+    let s = snap_at(&snapshot, &desc, DVec3::new(7.05, 6.98, 0.0), &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Polar, 1));
+    assert_close(s.point, DVec3::new(7.015, 7.015, 0.0), 1e-12);
+
+    // Grid on a working plane.
+    let desc = SnapDesc {
+        working_plane: Some(WorkingPlane::xy(0.5)),
+        ..world_desc(SnapModes::ALL, 0.1)
+    };
+    let s = snap_at(&snapshot, &desc, DVec3::new(6.04, 3.47, 0.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Grid);
+    assert_close(s.point, DVec3::new(6.0, 3.5, 0.0), 1e-12);
+
+    // Special points beat the grid and move with the object.
+    ctx.special_points
+        .set(object, &[DVec3::new(6.02, 3.45, 0.0)])
+        .unwrap();
+    let s = snap_at(&snapshot, &desc, DVec3::new(6.04, 3.47, 0.0), &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Special, 0));
+    assert_eq!(s.hits[0].unwrap().object, object);
+    assert_eq!(s.hits[0].unwrap().user_data, 3);
+}
+
+#[test]
+fn hysteresis_keeps_the_previous_winner_within_the_margin() {
+    let pts = [DVec3::new(0.0, 0.0, 0.0), DVec3::new(0.1, 0.0, 0.0)];
+    let mut scene = Scene::new();
+    let data = flat(&pts);
+    let mesh = scene
+        .add_mesh(&MeshDesc::new(Positions::packed_f64(&data), &[]))
+        .unwrap();
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let snapshot = scene.commit();
+    let path = [0.04, 0.06, 0.09];
+    let winners = |hysteresis: f64| {
+        let mut ctx = SnapContext::new();
+        let desc = SnapDesc {
+            hysteresis,
+            ..world_desc(SnapModes::ALL, 0.2)
+        };
+        path.map(|x| {
+            let s = snap_at(&snapshot, &desc, DVec3::new(x, 0.0, 0.0), &mut ctx).unwrap();
+            ((s.point.x * 1e6).round() / 1e6, s.rule)
+        })
+    };
+    let plain = winners(0.0);
+    assert_eq!(plain.map(|w| w.0), [0.0, 0.1, 0.1]);
+    let sticky = winners(0.25); // margin 0.05
+    assert_eq!(sticky.map(|w| w.0), [0.0, 0.0, 0.1]);
+    assert_eq!(sticky[1].1, SnapRule::Hysteresis);
+}
+
+#[test]
+fn pixel_tolerance_is_converted_at_the_cursor_depth() {
+    // Orthographic: 10 world units over 1000 pixels.
+    let ortho = SnapCamera {
+        view_projection: ortho_gl(-5.0, 5.0, -5.0, 5.0, 0.1, 100.0)
+            * look_at(DVec3::new(0.0, 0.0, 10.0), DVec3::ZERO, DVec3::Y),
+        viewport: DVec2::new(1000.0, 1000.0),
+    };
+    let desc = SnapDesc {
+        tolerance: 8.0,
+        tolerance_unit: ToleranceUnit::Pixels,
+        camera: Some(ortho),
+        ..SnapDesc::default()
+    };
+    let t = desc.world_tolerance(DVec3::new(1.0, 2.0, 0.0)).unwrap();
+    assert!((t - 0.08).abs() < 1e-9, "{t}");
+    // Perspective: twice as far, twice as large.
+    let persp = SnapCamera {
+        view_projection: perspective_gl(1.0, 1.0, 0.1, 100.0)
+            * look_at(DVec3::new(0.0, 0.0, 10.0), DVec3::ZERO, DVec3::Y),
+        viewport: DVec2::new(800.0, 800.0),
+    };
+    let desc = SnapDesc {
+        camera: Some(persp),
+        ..desc
+    };
+    let near = desc.world_tolerance(DVec3::new(0.0, 0.0, 5.0)).unwrap();
+    let far = desc.world_tolerance(DVec3::new(0.0, 0.0, 0.0)).unwrap();
+    assert!((far / near - 2.0).abs() < 1e-6, "{near} {far}");
+    // Behind the camera: an error, not a silent value.
+    let err = desc
+        .world_tolerance(DVec3::new(0.0, 0.0, 20.0))
+        .unwrap_err();
+    assert_eq!(err.kind(), ErrorKind::InvalidArgument);
+}
+
+#[test]
+fn snap_ray_places_the_cursor_on_the_surface_then_snaps() {
+    let (pts, tris) = plate_with_hole(16);
+    let mut scene = Scene::new();
+    let mesh = add_mesh(&mut scene, &pts, &tris, None);
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let snapshot = scene.commit();
+    let eye = DVec3::new(5.0, -20.0, 30.0);
+    let camera = SnapCamera {
+        view_projection: perspective_gl(0.8, 1.0, 0.1, 200.0)
+            * look_at(eye, DVec3::new(5.0, 5.0, 0.0), DVec3::Z),
+        viewport: DVec2::new(1000.0, 1000.0),
+    };
+    let desc = SnapDesc {
+        tolerance: 8.0,
+        tolerance_unit: ToleranceUnit::Pixels,
+        camera: Some(camera),
+        ..SnapDesc::default()
+    };
+    let mut ctx = SnapContext::new();
+    let mut c = cursor();
+    // Aim just beside the corner (10, 0, 2) on the top face.
+    let target = DVec3::new(9.93, 0.05, 2.0);
+    let s = c
+        .snap_ray(&snapshot, &Ray::new(eye, target - eye), &desc, &mut ctx)
+        .unwrap()
+        .unwrap();
+    assert_eq!(s.mode, SnapMode::Endpoint);
+    assert_close(s.point, DVec3::new(10.0, 0.0, 2.0), 1e-6);
+    assert_close(s.cursor, target, 1e-9);
+    assert!(s.tolerance > 0.05 && s.tolerance < 1.0, "{}", s.tolerance);
+    assert!(c.stats().nodes_visited > 0);
+    // Through the hole onto the working plane below.
+    let wp = SnapDesc {
+        working_plane: Some(WorkingPlane {
+            origin: DVec3::new(0.0, 0.0, -1.0),
+            ..WorkingPlane::xy(1.0)
+        }),
+        ..desc
+    };
+    let s = c
+        .snap_ray(
+            &snapshot,
+            &Ray::new(DVec3::new(5.0, 0.0, 30.0), DVec3::new(0.0, 5.0, -31.0)),
+            &wp,
+            &mut ctx,
+        )
+        .unwrap()
+        .unwrap();
+    assert_eq!(s.mode, SnapMode::Grid);
+    assert_close(s.point, DVec3::new(5.0, 5.0, -1.0), 1e-9);
+}
+
+#[test]
+fn candidates_explain_the_winner() {
+    let (snapshot, _, _) = sketch_scene();
+    let mut ctx = SnapContext::new();
+    let desc = SnapDesc {
+        reference: Some(DVec3::new(0.0, 0.0, 0.0)),
+        ..world_desc(SnapModes::ALL, 0.7)
+    };
+    let mut out = Vec::new();
+    let s = cursor()
+        .snap_candidates(
+            &snapshot,
+            DVec3::new(1.6, 0.1, 0.0),
+            &desc,
+            &mut ctx,
+            &mut out,
+        )
+        .unwrap()
+        .unwrap();
+    // The midpoint of segment 0 is farther than the crossing at (1.5, 0), but the priority
+    // order puts midpoints first.
+    assert_eq!(s.mode, SnapMode::Midpoint);
+    assert_close(s.point, DVec3::new(1.0, 0.0, 0.0), 1e-12);
+    assert_eq!(s.rule, SnapRule::Priority);
+    assert_eq!(s.candidate_count as usize, out.len());
+    assert!(out[0].winner && out.iter().skip(1).all(|c| !c.winner));
+    assert!(
+        out.iter()
+            .any(|c| c.mode == SnapMode::Intersection && c.rule == SnapRule::Priority)
+    );
+    assert!(
+        out.iter()
+            .any(|c| c.mode == SnapMode::NearEdge && c.rule == SnapRule::PreciseOverNear)
+    );
+    assert!(out.iter().all(|c| c.distance <= 0.7));
+    // Candidates are ranked: each ranks before the next.
+    for w in out.windows(2) {
+        let policy = pickcube::snap::RankingPolicy {
+            priority: desc.priority,
+            hysteresis_margin: 0.0,
+        };
+        assert_eq!(
+            pickcube::snap::compare_candidates(&policy, &w[0], &w[1]).0,
+            std::cmp::Ordering::Less
+        );
+    }
+    // snap_candidates does not change the state: the history stays empty.
+    assert_eq!(ctx.hover_history().count(), 0);
+}
+
+#[test]
+fn bad_settings_are_rejected() {
+    let (snapshot, _, _) = sketch_scene();
+    let mut ctx = SnapContext::new();
+    let mut c = cursor();
+    let p = DVec3::new(1.0, 0.0, 0.0);
+    let cases = [
+        SnapDesc {
+            tolerance: f64::NAN,
+            ..SnapDesc::default()
+        },
+        SnapDesc {
+            tolerance: -1.0,
+            ..SnapDesc::default()
+        },
+        SnapDesc {
+            tolerance_unit: ToleranceUnit::Pixels,
+            ..SnapDesc::default()
+        },
+        SnapDesc {
+            hysteresis: 2.0,
+            ..SnapDesc::default()
+        },
+        SnapDesc {
+            polar_step_degrees: 0.0,
+            ..SnapDesc::default()
+        },
+        SnapDesc {
+            reference: Some(DVec3::new(f64::INFINITY, 0.0, 0.0)),
+            ..SnapDesc::default()
+        },
+        SnapDesc {
+            working_plane: Some(WorkingPlane {
+                u_axis: DVec3::Z,
+                ..WorkingPlane::xy(1.0)
+            }),
+            ..SnapDesc::default()
+        },
+    ];
+    for desc in cases {
+        let err = c.snap(&snapshot, p, &desc, &mut ctx).unwrap_err();
+        assert_eq!(err.kind(), ErrorKind::InvalidArgument, "{desc:?}");
+    }
+    let err = c
+        .snap(&snapshot, DVec3::NAN, &SnapDesc::default(), &mut ctx)
+        .unwrap_err();
+    assert_eq!(err.kind(), ErrorKind::InvalidArgument);
+    assert!(SnapModes::from_bits(1 << 20).is_err());
+    assert_eq!(SnapModes::from_bits(0x3fff).unwrap(), SnapModes::ALL);
+    assert!(SnapPriority::from_raw(&[1, 1]).is_err());
+    assert!(SnapPriority::from_raw(&[3]).is_err());
+    let p = SnapPriority::from_raw(&[SnapMode::Grid as u32, 0]).unwrap();
+    assert_eq!(p.order()[0], SnapMode::Grid);
+    assert_eq!(p.order()[1], SnapMode::Endpoint);
+    assert_eq!(
+        SnapPriority::default().to_raw()[0],
+        SnapMode::Endpoint as u32
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Property tests against the brute-force oracle
+
+#[derive(Debug, Clone)]
+struct RandomScene {
+    meshes: Vec<(Vec<DVec3>, Vec<u32>, Option<Vec<Vec<u32>>>)>,
+    objects: Vec<(usize, DAffine3)>,
+}
+
+fn point_strategy() -> impl Strategy<Value = DVec3> {
+    // Integer-ish grid coordinates make coincidences (shared vertices, crossings) common.
+    (-4i32..=4, -4i32..=4, -2i32..=2)
+        .prop_map(|(x, y, z)| DVec3::new(x as f64, y as f64, z as f64) * 0.5)
+}
+
+fn mesh_strategy() -> impl Strategy<Value = (Vec<DVec3>, Vec<u32>, Option<Vec<Vec<u32>>>)> {
+    prop_oneof![
+        // Random triangles with derived topology.
+        (
+            prop::collection::vec(point_strategy(), 3..12),
+            prop::collection::vec(any::<u32>(), 3..24)
+        )
+            .prop_map(|(pts, raw)| {
+                let n = pts.len() as u32;
+                let tris: Vec<u32> = raw[..raw.len() / 3 * 3].iter().map(|i| i % n).collect();
+                (pts, tris, None)
+            }),
+        // Random polylines (sketches), some of them arcs.
+        (
+            prop::collection::vec(point_strategy(), 2..10),
+            prop::collection::vec(2usize..5, 1..4),
+            0usize..3,
+        )
+            .prop_map(|(mut pts, lens, arcs)| {
+                let mut lines = Vec::new();
+                let n = pts.len();
+                let mut k = 0;
+                for len in lens {
+                    let line: Vec<u32> = (0..len).map(|j| ((k + j) % n) as u32).collect();
+                    k += 1;
+                    if line.windows(2).all(|w| w[0] != w[1]) {
+                        lines.push(line);
+                    }
+                }
+                for a in 0..arcs {
+                    let base = pts.len() as u32;
+                    let c = DVec3::new(a as f64, -(a as f64), 0.5);
+                    let segs = 6 + 6 * a;
+                    let closed = a == 1;
+                    let m = if closed { segs } else { segs + 1 };
+                    for s in 0..m {
+                        let ang = if closed {
+                            TAU * s as f64 / segs as f64
+                        } else {
+                            PI * 0.75 * s as f64 / segs as f64
+                        };
+                        pts.push(c + DVec3::new(ang.cos(), ang.sin(), 0.0) * 1.5);
+                    }
+                    let mut line: Vec<u32> = (0..m as u32).map(|s| base + s).collect();
+                    if closed {
+                        line.push(base);
+                    }
+                    lines.push(line);
+                }
+                if lines.is_empty() {
+                    lines.push(vec![0, 1]);
+                    if pts[0] == pts[1] {
+                        pts[1] += DVec3::X;
+                    }
+                }
+                (pts, Vec::new(), Some(lines))
+            }),
+        // Cylinders.
+        (8usize..20).prop_map(|n| {
+            let (p, t, e) = cylinder(n);
+            (p, t, Some(e))
+        }),
+    ]
+}
+
+fn transform_strategy() -> impl Strategy<Value = DAffine3> {
+    (
+        -2.0f64..2.0,
+        -2.0f64..2.0,
+        -1.0f64..1.0,
+        -3.0f64..3.0,
+        prop_oneof![Just(1.0f64), 0.5f64..2.0],
+        any::<bool>(),
+    )
+        .prop_map(|(tx, ty, tz, angle, s, mirror)| {
+            let scale = DVec3::new(if mirror { -s } else { s }, s, s);
+            DAffine3::from_scale_rotation_translation(
+                scale,
+                DQuat::from_axis_angle(DVec3::new(0.3, -0.5, 1.0).normalize(), angle),
+                DVec3::new(tx, ty, tz),
+            )
+        })
+}
+
+fn scene_strategy() -> impl Strategy<Value = RandomScene> {
+    (
+        prop::collection::vec(mesh_strategy(), 1..3),
+        prop::collection::vec((0usize..8, transform_strategy()), 1..4),
+    )
+        .prop_map(|(meshes, objects)| {
+            let n = meshes.len();
+            RandomScene {
+                meshes,
+                objects: objects.into_iter().map(|(m, t)| (m % n, t)).collect(),
+            }
+        })
+}
+
+fn build(scene_desc: &RandomScene) -> Option<(Scene, Vec<ObjectId>)> {
+    let mut scene = Scene::new();
+    let mut ids = Vec::new();
+    for (pts, tris, edges) in &scene_desc.meshes {
+        let data = flat(pts);
+        let desc = MeshDesc::new(Positions::packed_f64(&data), tris);
+        let lines = edges.as_ref().map(|l| polylines(l));
+        let desc = match &lines {
+            Some((offsets, indices)) => desc.with_edges(Polylines { offsets, indices }),
+            None => desc,
+        };
+        ids.push(scene.add_mesh(&desc).ok()?);
+    }
+    let mut objects = Vec::new();
+    for (k, (m, t)) in scene_desc.objects.iter().enumerate() {
+        objects.push(scene.add_object(ids[*m], *t, k as u64).ok()?);
+    }
+    Some((scene, objects))
+}
+
+fn desc_strategy() -> impl Strategy<Value = SnapDesc> {
+    (
+        0u32..(1 << 14),
+        0.05f64..0.8,
+        prop::option::of(point_strategy()),
+        any::<bool>(),
+        prop_oneof![Just(0.0f64), 0.1f64..0.5],
+        any::<bool>(),
+    )
+        .prop_map(
+            |(bits, tol, reference, plane, hysteresis, near_first)| SnapDesc {
+                modes: SnapModes::from_bits(bits | 1).unwrap(),
+                tolerance: tol,
+                reference,
+                working_plane: plane.then(|| WorkingPlane {
+                    origin: DVec3::new(0.1, -0.2, 0.25),
+                    normal: DVec3::new(0.1, 0.2, 1.0),
+                    u_axis: DVec3::X,
+                    grid_spacing: DVec2::new(0.5, 0.75),
+                }),
+                hysteresis,
+                priority: if near_first {
+                    SnapPriority::from_order(&[SnapMode::NearFace, SnapMode::Grid, SnapMode::Ortho])
+                        .unwrap()
+                } else {
+                    SnapPriority::default()
+                },
+                ..SnapDesc::default()
+            },
+        )
+}
+
+fn same_candidates(a: &[pickcube::SnapCandidate], b: &[pickcube::SnapCandidate]) -> bool {
+    a.len() == b.len()
+        && a.iter().zip(b).all(|(x, y)| {
+            x.mode == y.mode
+                && x.point == y.point
+                && x.distance == y.distance
+                && x.index == y.index
+                && x.rule == y.rule
+                && x.winner == y.winner
+                && x.hits == y.hits
+                && x.guide == y.guide
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn accelerated_snap_equals_brute_force(
+        scene_desc in scene_strategy(),
+        desc in desc_strategy(),
+        path in prop::collection::vec(
+            (-3.0f64..3.0, -3.0f64..3.0, -1.5f64..1.5).prop_map(|(x, y, z)| DVec3::new(x, y, z)),
+            1..6,
+        ),
+        special in prop::collection::vec(point_strategy(), 0..4),
+    ) {
+        let Some((scene, objects)) = build(&scene_desc) else {
+            return Ok(());
+        };
+        let mut scene = scene;
+        let snapshot = scene.commit();
+        let mut fast_ctx = SnapContext::new();
+        let mut slow_ctx = SnapContext::new();
+        fast_ctx.special_points.set(objects[0], &special).unwrap();
+        slow_ctx.special_points.set(objects[0], &special).unwrap();
+        let mut fast = Vec::new();
+        let mut slow = Vec::new();
+        let mut counters = Default::default();
+        for p in path {
+            let a = snap_candidates(&snapshot, &desc, p, &mut fast_ctx, &mut counters, &mut fast).unwrap();
+            let b = snap_brute_force(&snapshot, &desc, p, &mut slow_ctx, false, &mut slow).unwrap();
+            prop_assert!(same_candidates(&fast, &slow), "at {p}:\nfast {fast:#?}\nslow {slow:#?}");
+            prop_assert_eq!(a, b);
+            // Advance both states the same way.
+            let a = pickcube::snap::snap(&snapshot, &desc, p, &mut fast_ctx, &mut counters).unwrap();
+            let b = snap_brute_force(&snapshot, &desc, p, &mut slow_ctx, true, &mut slow).unwrap();
+            prop_assert_eq!(a, b);
+            prop_assert_eq!(
+                fast_ctx.hover_history().collect::<Vec<_>>(),
+                slow_ctx.hover_history().collect::<Vec<_>>()
+            );
+        }
+    }
+
+    #[test]
+    fn every_candidate_is_within_the_tolerance_and_ranked(
+        scene_desc in scene_strategy(),
+        desc in desc_strategy(),
+        p in (-3.0f64..3.0, -3.0f64..3.0, -1.5f64..1.5).prop_map(|(x, y, z)| DVec3::new(x, y, z)),
+    ) {
+        let Some((mut scene, _)) = build(&scene_desc) else {
+            return Ok(());
+        };
+        let snapshot = scene.commit();
+        let mut ctx = SnapContext::new();
+        let mut out = Vec::new();
+        let s = snap_candidates(&snapshot, &desc, p, &mut ctx, &mut Default::default(), &mut out).unwrap();
+        prop_assert_eq!(s.is_some(), !out.is_empty());
+        for c in &out {
+            prop_assert!(c.distance <= desc.tolerance);
+            prop_assert!((c.point.distance(p) - c.distance).abs() <= 1e-9 * (1.0 + p.length()));
+            prop_assert!(desc.modes.contains(c.mode));
+        }
+        if let Some(first) = out.first() {
+            // A near snap wins only when there is no precise candidate.
+            if first.mode.is_near() {
+                prop_assert!(out.iter().all(|c| c.mode.is_near()));
+            }
+        }
+    }
+}
