@@ -936,9 +936,12 @@ fn bad_settings_are_rejected() {
 // ---------------------------------------------------------------------------------------------
 // Property tests against the brute-force oracle
 
+/// Points, triangles and optional explicit polylines of one random mesh.
+type RandomMesh = (Vec<DVec3>, Vec<u32>, Option<Vec<Vec<u32>>>);
+
 #[derive(Debug, Clone)]
 struct RandomScene {
-    meshes: Vec<(Vec<DVec3>, Vec<u32>, Option<Vec<Vec<u32>>>)>,
+    meshes: Vec<RandomMesh>,
     objects: Vec<(usize, DAffine3)>,
 }
 
@@ -948,7 +951,7 @@ fn point_strategy() -> impl Strategy<Value = DVec3> {
         .prop_map(|(x, y, z)| DVec3::new(x as f64, y as f64, z as f64) * 0.5)
 }
 
-fn mesh_strategy() -> impl Strategy<Value = (Vec<DVec3>, Vec<u32>, Option<Vec<Vec<u32>>>)> {
+fn mesh_strategy() -> impl Strategy<Value = RandomMesh> {
     prop_oneof![
         // Random triangles with derived topology.
         (
@@ -969,10 +972,8 @@ fn mesh_strategy() -> impl Strategy<Value = (Vec<DVec3>, Vec<u32>, Option<Vec<Ve
             .prop_map(|(mut pts, lens, arcs)| {
                 let mut lines = Vec::new();
                 let n = pts.len();
-                let mut k = 0;
-                for len in lens {
+                for (k, len) in lens.into_iter().enumerate() {
                     let line: Vec<u32> = (0..len).map(|j| ((k + j) % n) as u32).collect();
-                    k += 1;
                     if line.windows(2).all(|w| w[0] != w[1]) {
                         lines.push(line);
                     }

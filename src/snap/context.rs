@@ -161,11 +161,12 @@ impl SnapContext {
     /// non-positive radius.
     pub fn set_edge_circles(&mut self, mesh: MeshId, circles: &[EdgeCircle]) -> Result<()> {
         for (i, c) in circles.iter().enumerate() {
-            if !c.centre.is_finite()
-                || !c.normal.is_finite()
-                || !c.normal.length().is_normal()
-                || !(c.radius.is_finite() && c.radius > 0.0)
-            {
+            let valid = c.centre.is_finite()
+                && c.normal.is_finite()
+                && c.normal.length().is_normal()
+                && c.radius.is_finite()
+                && c.radius > 0.0;
+            if !valid {
                 return Err(Error::invalid(format!(
                     "set_edge_circles: circles[{i}] (edge {}) needs a finite centre, a non-zero normal and a radius > 0",
                     c.edge
