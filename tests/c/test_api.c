@@ -6,7 +6,7 @@
 
 /* The ABI layout table. The Rust side asserts the same numbers at compile time. */
 #if defined(__STDC_VERSION__) && __STDC_VERSION__ >= 201112L
-#define PC_STATIC_ASSERT(cond, msg) _Static_assert(cond, msg)
+#define PC_STATIC_ASSERT(cond, msg) _Static_assert(cond, #msg)
 #else
 #define PC_STATIC_ASSERT(cond, msg) typedef char pc_static_assert_##msg[(cond) ? 1 : -1]
 #endif
