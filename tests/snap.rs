@@ -1099,6 +1099,12 @@ fn desc_strategy() -> impl Strategy<Value = SnapDesc> {
         )
 }
 
+/// Cursor positions near the grid points the random geometry is built on.
+fn near_grid_point() -> impl Strategy<Value = DVec3> {
+    (point_strategy(), -0.3f64..0.3, -0.3f64..0.3, -0.3f64..0.3)
+        .prop_map(|(p, x, y, z)| p + DVec3::new(x, y, z))
+}
+
 fn same_candidates(a: &[pickcube::SnapCandidate], b: &[pickcube::SnapCandidate]) -> bool {
     a.len() == b.len()
         && a.iter().zip(b).all(|(x, y)| {
@@ -1120,10 +1126,7 @@ proptest! {
     fn accelerated_snap_equals_brute_force(
         scene_desc in scene_strategy(),
         desc in desc_strategy(),
-        path in prop::collection::vec(
-            (-3.0f64..3.0, -3.0f64..3.0, -1.5f64..1.5).prop_map(|(x, y, z)| DVec3::new(x, y, z)),
-            1..6,
-        ),
+        path in prop::collection::vec(near_grid_point(), 1..6),
         special in prop::collection::vec(point_strategy(), 0..4),
     ) {
         let Some((scene, objects)) = build(&scene_desc) else {
