@@ -83,7 +83,7 @@ proptest! {
 
 /// A dense grid surface so the cache has many entries; a slow sweep across it must reuse them.
 #[test]
-fn a_slow_sweep_hits_the_cache_and_does_fewer_exact_computations() {
+fn a_slow_sweep_hits_the_cache_and_walks_the_trees_less() {
     let n = 60u32;
     let mut positions = Vec::new();
     for j in 0..=n {
@@ -135,13 +135,12 @@ fn a_slow_sweep_hits_the_cache_and_does_fewer_exact_computations() {
     let (c, f) = (cached.stats(), fresh.stats());
     assert_eq!((c.picks, f.picks), (400, 400));
     assert!(c.cache_hits > 300, "cache hits {}", c.cache_hits);
-    // Most picks are answered from the cache; each rebuild still costs a full search, so the
-    // total saving in exact computations is modest on this dense surface.
+    // Cached picks do not walk the trees at all; only rebuilds do.
     assert!(
-        c.exact_computations < f.exact_computations,
-        "cached {} vs fresh {}",
-        c.exact_computations,
-        f.exact_computations
+        c.nodes_visited * 2 < f.nodes_visited,
+        "cached {} vs fresh {} node visits",
+        c.nodes_visited,
+        f.nodes_visited
     );
     assert_eq!(f.cache_hits, 0);
 }

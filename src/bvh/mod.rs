@@ -8,7 +8,9 @@
 use std::time::Duration;
 
 use glam::{DVec3, Vec3, Vec3A};
-use obvhs::{BvhBuildParams, aabb::Aabb, bvh2::Bvh2, bvh2::builder::build_bvh2};
+use obvhs::{
+    BvhBuildParams, aabb::Aabb, bvh2::Bvh2, cwbvh::builder::build_cwbvh, cwbvh::node::CwBvhNode,
+};
 
 use crate::mesh::Topology;
 
@@ -59,52 +61,84 @@ pub(crate) struct Tree {
     pub nodes: Vec<obvhs::bvh2::node::Bvh2Node>,
 }
 
-impl Tree {
+/// An 8-wide tree (obvhs's compressed wide BVH): each 80-byte node holds the quantized boxes
+/// of up to eight children, so a query descends about a third as many levels as in a binary
+/// tree and touches far fewer cache lines, which is what cold queries on large meshes pay for.
+/// Quantized child boxes are rounded outwards: they contain the exact boxes, so every bound
+/// computed from them stays a lower bound.
+#[derive(Debug, Default)]
+pub(crate) struct WideTree {
+    nodes: Vec<CwBvhNode>,
+    /// Exact bounds of everything in the tree.
+    bounds: Aabb,
+}
+
+impl WideTree {
     /// Builds a tree over `boxes`; returns it and the leaf order (`order[slot] = primitive`).
-    fn build(boxes: &[Aabb], params: BvhBuildParams) -> (Tree, Vec<u32>) {
+    fn build(boxes: &[Aabb], params: BvhBuildParams) -> (WideTree, Vec<u32>) {
         if boxes.is_empty() {
-            return (Tree::default(), Vec::new());
+            return (WideTree::default(), Vec::new());
         }
-        let bvh: Bvh2 = build_bvh2(boxes, params, &mut Duration::default());
-        let mut nodes = bvh.nodes;
+        // Boxes flat in some axis (axis-parallel segments, points, coplanar triangles) make the
+        // builder's surface-area costs vanish and produce chains dozens of levels deep. A
+        // padding of 1e-5 of the overall extent keeps the costs meaningful; larger boxes only
+        // make culling slightly more conservative, never wrong.
+        let mut total = Aabb::empty();
+        for b in boxes {
+            total = total.union(b);
+        }
+        let pad =
+            Vec3A::splat((total.diagonal().max_element() * 1e-5).max(f32::MIN_POSITIVE * 1e6));
+        let padded: Vec<Aabb> = boxes
+            .iter()
+            .map(|b| Aabb::new(b.min - pad, b.max + pad))
+            .collect();
+        let wide = build_cwbvh(&padded, params, &mut Duration::default());
+        let mut nodes = wide.nodes;
         nodes.shrink_to_fit();
-        (Tree { nodes }, bvh.primitive_indices)
+        (
+            WideTree {
+                nodes,
+                bounds: wide.total_aabb,
+            },
+            wide.primitive_indices,
+        )
     }
 
     fn bounds(&self) -> LocalAabb {
-        match self.nodes.first() {
-            Some(root) => LocalAabb {
-                min: root.aabb.min.into(),
-                max: root.aabb.max.into(),
-            },
-            None => LocalAabb::EMPTY,
+        if self.nodes.is_empty() {
+            return LocalAabb::EMPTY;
+        }
+        LocalAabb {
+            min: self.bounds.min.into(),
+            max: self.bounds.max.into(),
         }
     }
 
     fn memory_bytes(&self) -> usize {
-        self.nodes.capacity() * std::mem::size_of::<obvhs::bvh2::node::Bvh2Node>()
+        self.nodes.capacity() * std::mem::size_of::<CwBvhNode>()
     }
 }
 
 /// The three per-mesh trees and their primitives in leaf order.
 #[derive(Debug, Default)]
 pub(crate) struct EntityTrees {
-    pub faces: Tree,
+    pub faces: WideTree,
     /// Corner position indices of each triangle, in leaf order.
     pub face_corners: Vec<[u32; 3]>,
     /// Input triangle index of each leaf slot.
     pub face_triangles: Vec<u32>,
-    pub edges: Tree,
+    pub edges: WideTree,
     pub edge_segments: Vec<SegmentRef>,
-    pub vertices: Tree,
+    pub vertices: WideTree,
     /// Position index of each vertex entity, in leaf order.
     pub vertex_points: Vec<u32>,
 }
 
 /// Build preset for mesh trees: obvhs's `fast_build` (PLOC with a short search and a light
-/// reinsertion pass), the best build-time/quality trade-off measured for closest-point queries.
+/// reinsertion pass), converted to the 8-wide layout with up to 3 primitives per leaf.
 fn mesh_build_params() -> BvhBuildParams {
-    BvhBuildParams::fast_build()
+    BvhBuildParams::medium_build()
 }
 
 fn aabb_of(points: &[Vec3]) -> Aabb {
@@ -119,7 +153,7 @@ fn aabb_of(points: &[Vec3]) -> Aabb {
 
 impl EntityTrees {
     /// The tree of one entity kind (`None` for the interior, which has no tree of its own).
-    pub(crate) fn tree(&self, kind: crate::query::EntityKind) -> Option<&Tree> {
+    pub(crate) fn tree(&self, kind: crate::query::EntityKind) -> Option<&WideTree> {
         match kind {
             crate::query::EntityKind::Vertex => Some(&self.vertices),
             crate::query::EntityKind::Edge => Some(&self.edges),
@@ -141,7 +175,7 @@ impl EntityTrees {
                 aabb_of(&[p(c[0]), p(c[1]), p(c[2])])
             })
             .collect();
-        let (faces, order) = Tree::build(&boxes, mesh_build_params());
+        let (faces, order) = WideTree::build(&boxes, mesh_build_params());
         drop(boxes);
         let face_triangles: Vec<u32> = order.iter().map(|&k| live[k as usize]).collect();
         let face_corners: Vec<[u32; 3]> = face_triangles
@@ -165,7 +199,7 @@ impl EntityTrees {
             .iter()
             .map(|s| aabb_of(&[p(s.a), p(s.b)]))
             .collect();
-        let (edges, order) = Tree::build(&boxes, mesh_build_params());
+        let (edges, order) = WideTree::build(&boxes, mesh_build_params());
         let edge_segments: Vec<SegmentRef> = order.iter().map(|&k| segments[k as usize]).collect();
 
         let boxes: Vec<Aabb> = topology
@@ -173,7 +207,7 @@ impl EntityTrees {
             .iter()
             .map(|&v| aabb_of(&[p(v)]))
             .collect();
-        let (vertices, order) = Tree::build(&boxes, mesh_build_params());
+        let (vertices, order) = WideTree::build(&boxes, mesh_build_params());
         let vertex_points: Vec<u32> = order
             .iter()
             .map(|&k| topology.vertices[k as usize])
@@ -268,7 +302,154 @@ pub struct TraversalCounters {
 /// The bound must never exceed the true key: a wrong bound silently loses hits (unit-tested in
 /// `tests::bounds_are_lower_bounds`).
 #[inline]
-pub(crate) fn traverse<B, L>(
+pub(crate) fn traverse<T: Walk, B, L>(
+    tree: &T,
+    best: &mut f64,
+    counters: &mut TraversalCounters,
+    bound: B,
+    leaf: L,
+) where
+    B: FnMut(DVec3, DVec3) -> f64,
+    L: FnMut(usize, usize, &mut f64),
+{
+    tree.walk(best, counters, bound, leaf);
+}
+
+/// A tree [`traverse`] can walk.
+pub(crate) trait Walk {
+    /// See [`traverse`].
+    fn walk<B, L>(&self, best: &mut f64, counters: &mut TraversalCounters, bound: B, leaf: L)
+    where
+        B: FnMut(DVec3, DVec3) -> f64,
+        L: FnMut(usize, usize, &mut f64);
+}
+
+impl Walk for Tree {
+    #[inline]
+    fn walk<B, L>(&self, best: &mut f64, counters: &mut TraversalCounters, bound: B, leaf: L)
+    where
+        B: FnMut(DVec3, DVec3) -> f64,
+        L: FnMut(usize, usize, &mut f64),
+    {
+        walk_binary(self, best, counters, bound, leaf);
+    }
+}
+
+impl Walk for WideTree {
+    #[inline]
+    fn walk<B, L>(
+        &self,
+        best: &mut f64,
+        counters: &mut TraversalCounters,
+        mut bound: B,
+        mut leaf: L,
+    ) where
+        B: FnMut(DVec3, DVec3) -> f64,
+        L: FnMut(usize, usize, &mut f64),
+    {
+        if self.nodes.is_empty() {
+            return;
+        }
+        counters.nodes_visited += 1;
+        let root_bound = bound(self.bounds.min.as_dvec3(), self.bounds.max.as_dvec3());
+        if root_bound == f64::INFINITY || root_bound > *best {
+            return;
+        }
+        // Stack entries: (node index, or leaf start with LEAF set; leaf count; bound).
+        const LEAF: u32 = 1 << 31;
+        let mut stack = WideStack::new();
+        stack.push((0, 0, root_bound));
+        let mut children: [(f64, u32, u32); 8] = [(0.0, 0, 0); 8];
+        while let Some((id, count, entry_bound)) = stack.pop() {
+            if entry_bound > *best {
+                continue;
+            }
+            if id & LEAF != 0 {
+                counters.exact_tests += count as u64;
+                leaf((id & !LEAF) as usize, count as usize, best);
+                continue;
+            }
+            let node = &self.nodes[id as usize];
+            let extent = node.compute_extent();
+            let origin: Vec3A = node.p.into();
+            let mut n = 0;
+            for c in 0..8 {
+                if node.is_child_empty(c) {
+                    continue;
+                }
+                counters.nodes_visited += 1;
+                let local = node.local_child_aabb(c);
+                let lo = (local.min * extent + origin).as_dvec3();
+                let hi = (local.max * extent + origin).as_dvec3();
+                let b = bound(lo, hi);
+                if b == f64::INFINITY || b > *best {
+                    continue;
+                }
+                let (id, count) = if node.is_leaf(c) {
+                    let (start, count) = node.child_primitives(c);
+                    (start | LEAF, count)
+                } else {
+                    (node.child_node_index(c), 0)
+                };
+                // Insertion sort, farthest first, so the nearest child is pushed last.
+                let mut k = n;
+                while k > 0 && children[k - 1].0 < b {
+                    children[k] = children[k - 1];
+                    k -= 1;
+                }
+                children[k] = (b, id, count);
+                n += 1;
+            }
+            for &(b, id, count) in &children[..n] {
+                stack.push((id, count, b));
+            }
+        }
+    }
+}
+
+/// The wide traversal's stack: inline for the usual depth, spilling to the heap beyond it.
+struct WideStack {
+    inline: [(u32, u32, f64); 128],
+    len: usize,
+    spill: Vec<(u32, u32, f64)>,
+}
+
+impl WideStack {
+    #[inline]
+    fn new() -> Self {
+        Self {
+            inline: [(0, 0, 0.0); 128],
+            len: 0,
+            spill: Vec::new(),
+        }
+    }
+
+    #[inline]
+    fn push(&mut self, item: (u32, u32, f64)) {
+        if self.len < self.inline.len() {
+            self.inline[self.len] = item;
+            self.len += 1;
+        } else {
+            self.spill.push(item);
+        }
+    }
+
+    #[inline]
+    fn pop(&mut self) -> Option<(u32, u32, f64)> {
+        if let Some(item) = self.spill.pop() {
+            return Some(item);
+        }
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        Some(self.inline[self.len])
+    }
+}
+
+/// The binary-tree walk behind [`traverse`] for [`Tree`].
+#[inline]
+fn walk_binary<B, L>(
     tree: &Tree,
     best: &mut f64,
     counters: &mut TraversalCounters,
@@ -282,12 +463,7 @@ pub(crate) fn traverse<B, L>(
     let Some(root) = nodes.first() else {
         return;
     };
-    let node_box = |n: &obvhs::bvh2::node::Bvh2Node| {
-        (
-            n.aabb.min.as_dvec3(),
-            n.aabb.max.as_dvec3(),
-        )
-    };
+    let node_box = |n: &obvhs::bvh2::node::Bvh2Node| (n.aabb.min.as_dvec3(), n.aabb.max.as_dvec3());
     counters.nodes_visited += 1;
     let (lo, hi) = node_box(root);
     let root_bound = bound(lo, hi);
@@ -499,5 +675,48 @@ mod tests {
         );
         found.sort_unstable();
         assert_eq!(found, vec![0, 1, 2, 3, 4, 6, 7, 8, 9]);
+    }
+}
+#[cfg(test)]
+mod wide_tree_tests {
+    use super::*;
+
+    fn depth(tree: &WideTree, node: usize) -> usize {
+        let n = &tree.nodes[node];
+        (0..8)
+            .filter(|&c| !n.is_child_empty(c) && !n.is_leaf(c))
+            .map(|c| 1 + depth(tree, n.child_node_index(c) as usize))
+            .max()
+            .unwrap_or(1)
+    }
+
+    #[test]
+    fn flat_boxes_still_build_shallow_trees() {
+        // Axis-parallel segments along two sides of a square: boxes flat in two axes.
+        let mut segments = Vec::new();
+        for k in 0..600 {
+            let (a, b) = (k as f32 / 600.0, (k + 1) as f32 / 600.0);
+            segments.push(Aabb::new(Vec3A::new(a, 0.0, 0.0), Vec3A::new(b, 0.0, 0.0)));
+            segments.push(Aabb::new(Vec3A::new(1.0, a, 0.0), Vec3A::new(1.0, b, 0.0)));
+        }
+        let (tree, order) = WideTree::build(&segments, mesh_build_params());
+        assert_eq!(order.len(), segments.len());
+        assert!(depth(&tree, 0) <= 8, "depth {}", depth(&tree, 0));
+        // Every primitive is reachable through the traversal, exactly once.
+        let mut seen = vec![0u32; segments.len()];
+        let mut best = f64::INFINITY;
+        let mut counters = TraversalCounters::default();
+        traverse(
+            &tree,
+            &mut best,
+            &mut counters,
+            |_, _| 0.0,
+            |first, count, _| {
+                for slot in first..first + count {
+                    seen[order[slot] as usize] += 1;
+                }
+            },
+        );
+        assert!(seen.iter().all(|&n| n == 1));
     }
 }
