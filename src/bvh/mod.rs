@@ -138,7 +138,7 @@ pub(crate) struct EntityTrees {
 /// Build preset for mesh trees: obvhs's `fast_build` (PLOC with a short search and a light
 /// reinsertion pass), converted to the 8-wide layout with up to 3 primitives per leaf.
 fn mesh_build_params() -> BvhBuildParams {
-    BvhBuildParams::medium_build()
+    BvhBuildParams::fast_build()
 }
 
 fn aabb_of(points: &[Vec3]) -> Aabb {
