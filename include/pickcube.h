@@ -909,8 +909,9 @@ PickcubeStatus pickcube_cursor_set_desc(PickcubeCursor *cursor,
 
 /**
  * Frees a cursor. NULL is a no-op. The cursor must not be in use by another thread during
- * or after this call. A pointer that is not a live cursor is ignored when detected (best
- * effort).
+ * or after this call; when another thread is detected inside a call on it, the cursor is
+ * not freed (it leaks) and the thread's last error message says so. A pointer that is not a
+ * live cursor is ignored when detected (best effort).
  *
  * # Safety
  * `cursor` must be NULL or a pointer returned by `pickcube_cursor_create()` that was not

@@ -4,7 +4,9 @@ use std::sync::{Mutex, MutexGuard, TryLockError};
 
 use glam::{DQuat, DVec3};
 
-use super::boundary::{Out, OutArray, check_magic, guard, guard_value, input_ref, read_sized};
+use super::boundary::{
+    Out, OutArray, check_magic, guard, guard_value, input_ref, read_sized, set_last_error,
+};
 use super::scene::{PickcubeScene, scene_ref};
 use super::types::*;
 use crate::cursor::Cursor;
@@ -75,7 +77,13 @@ unsafe fn cursor_ref<'a>(ptr: *const PickcubeCursor) -> Result<&'a PickcubeCurso
 /// 0xFFFFFFFF. Does not allocate.
 #[unsafe(no_mangle)]
 pub extern "C" fn pickcube_cursor_desc_default() -> PickcubeCursorDesc {
-    cursor_desc_default()
+    // The fallback (never used: nothing here can panic) has struct_size 0, which every
+    // function rejects.
+    let zero = PickcubeCursorDesc {
+        struct_size: 0,
+        ..cursor_desc_default()
+    };
+    guard_value("pickcube_cursor_desc_default", zero, cursor_desc_default)
 }
 
 fn cursor_desc_default() -> PickcubeCursorDesc {
@@ -227,8 +235,9 @@ pub unsafe extern "C" fn pickcube_cursor_set_desc(
 }
 
 /// Frees a cursor. NULL is a no-op. The cursor must not be in use by another thread during
-/// or after this call. A pointer that is not a live cursor is ignored when detected (best
-/// effort).
+/// or after this call; when another thread is detected inside a call on it, the cursor is
+/// not freed (it leaks) and the thread's last error message says so. A pointer that is not a
+/// live cursor is ignored when detected (best effort).
 ///
 /// # Safety
 /// `cursor` must be NULL or a pointer returned by `pickcube_cursor_create()` that was not
@@ -240,7 +249,17 @@ pub unsafe extern "C" fn pickcube_cursor_release(cursor: *mut PickcubeCursor) {
             return;
         }
         // SAFETY: non-null; the caller's contract makes it a live cursor or readable memory.
-        if unsafe { cursor_ref(cursor) }.is_err() {
+        let Ok(live) = (unsafe { cursor_ref(cursor) }) else {
+            return;
+        };
+        // Releasing a cursor that another thread is inside is a contract violation; refuse
+        // (and leak) rather than free memory in use. Best effort: it cannot catch a thread
+        // that starts using the cursor after this check.
+        if matches!(live.state.try_lock(), Err(TryLockError::WouldBlock)) {
+            set_last_error(
+                "pickcube_cursor_release",
+                "cursor is in use by another thread; it was not released",
+            );
             return;
         }
         // SAFETY: the pointer came from `Box::into_raw` in `pickcube_cursor_create` (magic

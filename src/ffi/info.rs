@@ -30,7 +30,7 @@ const _: () = {
 /// library that does not match the header. Thread-safe; does not allocate.
 #[unsafe(no_mangle)]
 pub extern "C" fn pickcube_version() -> u32 {
-    PICKCUBE_VERSION
+    guard_value("pickcube_version", 0, || PICKCUBE_VERSION)
 }
 
 /// A static, NUL-terminated name of a status code, e.g. `"PICKCUBE_ERROR_BUSY"`;
@@ -38,7 +38,14 @@ pub extern "C" fn pickcube_version() -> u32 {
 /// Thread-safe; does not allocate.
 #[unsafe(no_mangle)]
 pub extern "C" fn pickcube_status_string(status: PickcubeStatus) -> *const c_char {
-    let name: &'static CStr = match status {
+    let unknown = c"PICKCUBE_UNKNOWN_STATUS".as_ptr();
+    guard_value("pickcube_status_string", unknown, || {
+        status_name(status).as_ptr()
+    })
+}
+
+fn status_name(status: PickcubeStatus) -> &'static CStr {
+    match status {
         PICKCUBE_OK => c"PICKCUBE_OK",
         PICKCUBE_ERROR_NULL_ARGUMENT => c"PICKCUBE_ERROR_NULL_ARGUMENT",
         PICKCUBE_ERROR_INVALID_ARGUMENT => c"PICKCUBE_ERROR_INVALID_ARGUMENT",
@@ -49,8 +56,7 @@ pub extern "C" fn pickcube_status_string(status: PickcubeStatus) -> *const c_cha
         PICKCUBE_ERROR_UNSUPPORTED => c"PICKCUBE_ERROR_UNSUPPORTED",
         PICKCUBE_ERROR_INTERNAL => c"PICKCUBE_ERROR_INTERNAL",
         _ => c"PICKCUBE_UNKNOWN_STATUS",
-    };
-    name.as_ptr()
+    }
 }
 
 /// The message of the most recent failed call **on the calling thread**, naming the function,
@@ -71,14 +77,18 @@ pub extern "C" fn pickcube_last_error_message() -> *const c_char {
 /// does not allocate.
 #[unsafe(no_mangle)]
 pub extern "C" fn pickcube_struct_size(struct_id: u32) -> usize {
-    layout_of(struct_id).map_or(0, |(size, _)| size)
+    guard_value("pickcube_struct_size", 0, || {
+        layout_of(struct_id).map_or(0, |(size, _)| size)
+    })
 }
 
 /// Run-time layout query: the number of fields of a public struct (by `PICKCUBE_STRUCT_*`
 /// id), 0 for an unknown id. Nested structs count as one field. Thread-safe.
 #[unsafe(no_mangle)]
 pub extern "C" fn pickcube_struct_field_count(struct_id: u32) -> u32 {
-    layout_of(struct_id).map_or(0, |(_, offsets)| offsets.len() as u32)
+    guard_value("pickcube_struct_field_count", 0, || {
+        layout_of(struct_id).map_or(0, |(_, offsets)| offsets.len() as u32)
+    })
 }
 
 /// Run-time layout query: the byte offset of field number `field` (0-based, in declaration
@@ -86,7 +96,9 @@ pub extern "C" fn pickcube_struct_field_count(struct_id: u32) -> u32 {
 /// (`(size_t)-1`) for an unknown struct id or field index. Thread-safe; does not allocate.
 #[unsafe(no_mangle)]
 pub extern "C" fn pickcube_struct_field_offset(struct_id: u32, field: u32) -> usize {
-    layout_of(struct_id)
-        .and_then(|(_, offsets)| offsets.get(field as usize).copied())
-        .unwrap_or(usize::MAX)
+    guard_value("pickcube_struct_field_offset", usize::MAX, || {
+        layout_of(struct_id)
+            .and_then(|(_, offsets)| offsets.get(field as usize).copied())
+            .unwrap_or(usize::MAX)
+    })
 }

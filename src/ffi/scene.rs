@@ -118,7 +118,13 @@ pub unsafe extern "C" fn pickcube_scene_commit(scene: *mut PickcubeScene) -> Pic
 /// feature angle 30 degrees, coplanar angle 0.05 degrees, closed mode AUTO. Does not allocate.
 #[unsafe(no_mangle)]
 pub extern "C" fn pickcube_mesh_desc_default() -> PickcubeMeshDesc {
-    mesh_desc_default()
+    // The fallback (never used: nothing here can panic) has struct_size 0, which every
+    // function rejects.
+    let zero = PickcubeMeshDesc {
+        struct_size: 0,
+        ..mesh_desc_default()
+    };
+    guard_value("pickcube_mesh_desc_default", zero, mesh_desc_default)
 }
 
 fn mesh_desc_default() -> PickcubeMeshDesc {
@@ -422,11 +428,14 @@ pub unsafe extern "C" fn pickcube_scene_remove_mesh(
 /// The identity transform. Does not allocate.
 #[unsafe(no_mangle)]
 pub extern "C" fn pickcube_transform_identity() -> PickcubeTransform {
-    let mut m = [0.0; 16];
-    for i in 0..4 {
-        m[5 * i] = 1.0;
-    }
-    PickcubeTransform { m }
+    let zero = PickcubeTransform { m: [0.0; 16] };
+    guard_value("pickcube_transform_identity", zero, || {
+        let mut m = [0.0; 16];
+        for i in 0..4 {
+            m[5 * i] = 1.0;
+        }
+        PickcubeTransform { m }
+    })
 }
 
 /// Converts a row-major 4x4 matrix (`rows[4 * row + column]`, as in DirectX-style math
