@@ -45,8 +45,14 @@ fn committed_header_matches_cbindgen_output() {
          Regenerate with `cbindgen --config cbindgen.toml --output include/pickcube.h src/ffi/mod.rs` \
          or `PICKCUBE_UPDATE_HEADER=1 cargo test --test header`.",
         first_difference + 1,
-        generated.lines().nth(first_difference).unwrap_or("<end of file>"),
-        committed.lines().nth(first_difference).unwrap_or("<end of file>"),
+        generated
+            .lines()
+            .nth(first_difference)
+            .unwrap_or("<end of file>"),
+        committed
+            .lines()
+            .nth(first_difference)
+            .unwrap_or("<end of file>"),
     );
 }
 
@@ -64,7 +70,10 @@ fn header_declares_every_exported_function() {
     let mut exported = 0;
     for (i, _) in sources.match_indices("#[unsafe(no_mangle)]") {
         let rest = &sources[i..];
-        let name_start = rest.find("fn pickcube_").expect("every export is named pickcube_*") + 3;
+        let name_start = rest
+            .find("fn pickcube_")
+            .expect("every export is named pickcube_*")
+            + 3;
         let name: String = rest[name_start..]
             .chars()
             .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
