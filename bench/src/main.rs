@@ -10,6 +10,7 @@
 //! machine facts ([`machine`]).
 
 mod cli;
+mod cursor;
 mod machine;
 mod report;
 mod rng;
@@ -28,6 +29,7 @@ struct Scenario {
     name: &'static str,
     summary: &'static str,
     run: Option<fn(&cli::Options) -> Vec<Record>>,
+    table: fn(&[Record]) -> String,
 }
 
 const SCENARIOS: &[Scenario] = &[
@@ -35,26 +37,31 @@ const SCENARIOS: &[Scenario] = &[
         name: "scaling",
         summary: "fresh picks on the bumpy torus at 10k..4M triangles (near-surface, cursor path, rays) + naive scan",
         run: Some(scaling::run),
+        table: report::table,
     },
     Scenario {
         name: "cursor",
-        summary: "coherent cursor paths with the coherence cache (planned)",
-        run: None,
+        summary: "Cursor picks along coherent streams (path, two hands, haptic, teleports, hover, rays), cache on vs off",
+        run: Some(cursor::run),
+        table: cursor::table,
     },
     Scenario {
         name: "ffi",
         summary: "the same picks through the C ABI (planned)",
         run: None,
+        table: report::table,
     },
     Scenario {
         name: "anchors",
         summary: "side-by-side runs against the perf_anchors.md systems (planned)",
         run: None,
+        table: report::table,
     },
     Scenario {
         name: "snap",
         summary: "snap candidates and ranking (planned)",
         run: None,
+        table: report::table,
     },
 ];
 
@@ -99,7 +106,7 @@ fn main() -> ExitCode {
     print!("{}", machine::MachineFacts::collect().describe());
     println!();
     let records = run(&options);
-    print!("{}", report::table(&records));
+    print!("{}", (scenario.table)(&records));
     if let Some(path) = &options.json {
         if let Err(e) = report::write_json(path, &records) {
             eprintln!("{name}: cannot write {}: {e}", path.display());

@@ -34,6 +34,33 @@ pub struct Record {
     pub mismatches: Option<usize>,
     /// Queries compared with the oracle (table only).
     pub checked: Option<usize>,
+    /// Scenario-specific keys, written to JSON after the common ones (e.g. `cache`,
+    /// `exact_per_pick` for the cursor scenario). Empty for `scaling`.
+    pub extra: Vec<(String, Value)>,
+}
+
+/// A value of a scenario-specific JSON key.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    /// `true` / `false`.
+    Bool(bool),
+    /// A number, written with at most 6 decimals.
+    Number(f64),
+    /// A string.
+    Text(String),
+    /// `null`.
+    Null,
+}
+
+impl Value {
+    fn json(&self) -> String {
+        match self {
+            Value::Bool(b) => b.to_string(),
+            Value::Number(x) => json_fixed(*x, 6),
+            Value::Text(t) => json_string(t),
+            Value::Null => "null".to_string(),
+        }
+    }
 }
 
 /// The table, one line per record.
@@ -139,6 +166,13 @@ pub fn json(records: &[Record]) -> String {
             json_fixed(r.bytes_per_triangle, 3),
             mismatches
         );
+        if !r.extra.is_empty() {
+            out.truncate(out.len() - 1);
+            for (key, value) in &r.extra {
+                let _ = write!(out, ", {}: {}", json_string(key), value.json());
+            }
+            out.push('}');
+        }
         out.push_str(if i + 1 < records.len() { ",\n" } else { "\n" });
     }
     out.push_str("]\n");
@@ -167,6 +201,7 @@ mod tests {
             bytes_per_triangle: 42.5,
             mismatches: Some(0),
             checked: Some(10),
+            extra: Vec::new(),
         }
     }
 
@@ -184,6 +219,20 @@ mod tests {
              {\"scenario\": \"near_surface\", \"system\": \"naive\", \"triangles\": 10000, \
              \"pick_distance\": 0.0204, \"mean_us\": 1.5, \"p50_us\": 1.25, \"p99_us\": 4, \
              \"build_ms\": 3, \"bytes_per_triangle\": 42.5, \"mismatches\": null}\n]\n"
+        );
+    }
+
+    #[test]
+    fn json_extra_keys_follow_the_common_ones() {
+        let mut r = record();
+        r.extra = vec![
+            ("cache".into(), Value::Bool(true)),
+            ("exact_per_pick".into(), Value::Number(0.25)),
+        ];
+        let text = json(&[r]);
+        assert!(
+            text.ends_with("\"mismatches\": 0, \"cache\": true, \"exact_per_pick\": 0.25}\n]\n"),
+            "{text}"
         );
     }
 

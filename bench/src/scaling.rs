@@ -201,14 +201,14 @@ fn run_warm_up(
 }
 
 /// A built scene and its facts.
-struct BuiltScene {
-    snapshot: Arc<Snapshot>,
-    build_ms: f64,
-    bytes_per_triangle: f64,
-    summary: String,
+pub(crate) struct BuiltScene {
+    pub(crate) snapshot: Arc<Snapshot>,
+    pub(crate) build_ms: f64,
+    pub(crate) bytes_per_triangle: f64,
+    pub(crate) summary: String,
 }
 
-fn build_scene(mesh: &TorusMesh) -> BuiltScene {
+pub(crate) fn build_scene(mesh: &TorusMesh) -> BuiltScene {
     let desc = MeshDesc::new(Positions::packed_f32(&mesh.positions), &mesh.triangles);
     let ((scene, mesh_id, snapshot), build_ms) = timing::time_ms(|| {
         let mut scene = Scene::new();
@@ -311,6 +311,7 @@ pub fn run(options: &Options) -> Vec<Record> {
                 bytes_per_triangle: built.bytes_per_triangle,
                 mismatches: Some(check.mismatches),
                 checked: Some(check.checked),
+                extra: Vec::new(),
             });
             if stream == Stream::NearSurface && triangles <= plan.naive_up_to {
                 let Queries::Points(points) = &queries else {
@@ -336,6 +337,7 @@ pub fn run(options: &Options) -> Vec<Record> {
                     bytes_per_triangle: (mesh.positions.len() * 4) as f64 / triangles as f64,
                     mismatches: None,
                     checked: None,
+                    extra: Vec::new(),
                 });
             }
         }

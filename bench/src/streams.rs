@@ -97,6 +97,79 @@ pub fn surface_rays(torus: &BumpyTorus, count: usize, seed: u64) -> Vec<Ray> {
         .collect()
 }
 
+/// A walk along the surface like [`cursor_path`], with a step of `step_fraction · pd` and a
+/// hover height that wanders by up to `0.4 · step` per step within `±pd/2`; with
+/// `teleport_every = Some(n)`, every `n`-th position (from the `n`-th on) jumps to a new
+/// random surface point and the walk continues from there.
+pub fn surface_walk(
+    torus: &BumpyTorus,
+    count: usize,
+    pd: f64,
+    step_fraction: f64,
+    teleport_every: Option<usize>,
+    seed: u64,
+) -> Vec<DVec3> {
+    let mut rng = Rng::new(seed);
+    let (mut u, mut v) = torus.random_parameters(&mut rng);
+    let mut heading = rng.range(0.0, TAU);
+    let mut height = 0.0f64;
+    let step = step_fraction * pd;
+    let mut out = Vec::with_capacity(count);
+    for i in 0..count {
+        if teleport_every.is_some_and(|n| i > 0 && i.is_multiple_of(n)) {
+            (u, v) = torus.random_parameters(&mut rng);
+            heading = rng.range(0.0, TAU);
+        }
+        let (p, s_u, s_v) = torus.frame(u, v);
+        let n = s_u.cross(s_v).normalize();
+        out.push(p + n * height);
+        heading += rng.range(-0.25, 0.25);
+        let (a, b) = (heading.cos() / s_u.length(), heading.sin() / s_v.length());
+        let scale = step / (s_u * a + s_v * b).length();
+        u = (u + a * scale).rem_euclid(TAU);
+        v = (v + b * scale).rem_euclid(TAU);
+        height = (height + rng.range(-0.4, 0.4) * step).clamp(-0.5 * pd, 0.5 * pd);
+    }
+    out
+}
+
+/// `count` positions hovering in empty space: a slow random walk (`0.25 · pd` per step) in
+/// the disc of radius 0.4 around the torus axis, `|z| ≤ 0.2`, i.e. inside the hole. The
+/// nearest surface point is more than 0.1 away (the hole's radius is at least
+/// `R − r − 0.06 = 0.54`), far beyond any pick distance used here.
+pub fn hover_in_hole(count: usize, pd: f64, seed: u64) -> Vec<DVec3> {
+    let mut rng = Rng::new(seed);
+    let mut p = DVec3::new(
+        rng.range(-0.2, 0.2),
+        rng.range(-0.2, 0.2),
+        rng.range(-0.1, 0.1),
+    );
+    let mut heading = rng.range(0.0, TAU);
+    let mut climb = 0.0f64;
+    let step = 0.25 * pd;
+    let mut out = Vec::with_capacity(count);
+    for _ in 0..count {
+        out.push(p);
+        heading += rng.range(-0.3, 0.3);
+        climb = (climb + rng.range(-0.2, 0.2)).clamp(-0.5, 0.5);
+        let d = DVec3::new(heading.cos(), heading.sin(), climb).normalize() * step;
+        let mut next = p + d;
+        if next.truncate().length() > 0.4 || next.z.abs() > 0.2 {
+            // Turn back toward the middle.
+            heading += std::f64::consts::PI;
+            climb = -climb;
+            next = p - d;
+        }
+        p = next;
+    }
+    out
+}
+
+/// Rays from [`EYE`] through each point (a mouse path over the object).
+pub fn rays_through(points: &[DVec3]) -> Vec<Ray> {
+    points.iter().map(|&p| Ray::new(EYE, p - EYE)).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
