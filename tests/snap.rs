@@ -1184,3 +1184,65 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn dense_region_matches_the_oracle_with_the_intersection_budget() {
+    // Many crossing lines inside the tolerance: more than the pairing budget.
+    let mut pts = Vec::new();
+    let mut lines = Vec::new();
+    for k in 0..60u32 {
+        let a = k as f64 * PI / 60.0;
+        let d = DVec3::new(a.cos(), a.sin(), 0.0);
+        pts.push(d * -1.0 + DVec3::new(0.01 * k as f64, 0.0, 0.0));
+        pts.push(d + DVec3::new(0.01 * k as f64, 0.0, 0.0));
+        lines.push(vec![2 * k, 2 * k + 1]);
+    }
+    let (cp, ct, ce) = cylinder(256);
+    let mut scene = Scene::new();
+    let m1 = add_mesh(&mut scene, &pts, &[], Some(&lines));
+    let m2 = add_mesh(&mut scene, &cp, &ct, Some(&ce));
+    scene.add_object(m1, DAffine3::IDENTITY, 0).unwrap();
+    scene
+        .add_object(
+            m2,
+            DAffine3::from_translation(DVec3::new(0.0, 0.0, -1.0)),
+            1,
+        )
+        .unwrap();
+    let snapshot = scene.commit();
+    let desc = SnapDesc {
+        reference: Some(DVec3::new(0.3, -0.2, 0.0)),
+        working_plane: Some(WorkingPlane::xy(0.25)),
+        ..world_desc(SnapModes::ALL, 0.5)
+    };
+    for p in [
+        DVec3::new(0.2, 0.1, 0.0),
+        DVec3::new(0.9, 0.2, 0.5),
+        DVec3::new(0.0, 1.0, 1.0),
+    ] {
+        let (mut fast, mut slow) = (Vec::new(), Vec::new());
+        let a = snap_candidates(
+            &snapshot,
+            &desc,
+            p,
+            &mut SnapContext::new(),
+            &mut Default::default(),
+            &mut fast,
+        )
+        .unwrap();
+        let b = snap_brute_force(
+            &snapshot,
+            &desc,
+            p,
+            &mut SnapContext::new(),
+            false,
+            &mut slow,
+        )
+        .unwrap();
+        assert!(same_candidates(&fast, &slow), "at {p}");
+        assert_eq!(a, b);
+        if p.z == 0.0 {
+            assert!(fast.iter().any(|c| c.mode == SnapMode::Intersection));
+        }
+    }
+}

@@ -6,7 +6,7 @@ use glam::{DAffine3, DVec2, DVec3};
 
 use super::context::SnapContext;
 use super::features::{CircleFit, EdgeShape, FeatureKind, closest_on_polyline};
-use super::gather::{GSegment, Gathered};
+use super::gather::{GSegment, GTriangle, Gathered};
 use super::{SnapCandidate, SnapDesc, SnapGuide, SnapIdentity, SnapMode, SnapRule};
 use crate::geom;
 use crate::query::{EntityKind, Hit, NO_INDEX};
@@ -248,6 +248,44 @@ fn closest_segment_segment(a0: DVec3, a1: DVec3, b0: DVec3, b1: DVec3) -> Option
     Some((s, t))
 }
 
+/// At most this many segments (and triangles) nearest to the cursor take part in the pairwise
+/// intersection tests, so a dense region costs at most about 2000 pair tests.
+pub const MAX_INTERSECTION_PRIMITIVES: usize = 64;
+
+/// The segments nearest to the cursor (all of them when there are few), in canonical order.
+fn nearest_segments(all: &[GSegment], distance: impl Fn(&GSegment) -> f64) -> Vec<GSegment> {
+    let mut v: Vec<(f64, GSegment)> = all.iter().map(|s| (distance(s), *s)).collect();
+    if v.len() > MAX_INTERSECTION_PRIMITIVES {
+        v.sort_by(|a, b| {
+            a.0.total_cmp(&b.0)
+                .then((a.1.obj, a.1.edge, a.1.segment).cmp(&(b.1.obj, b.1.edge, b.1.segment)))
+        });
+        v.truncate(MAX_INTERSECTION_PRIMITIVES);
+        v.sort_by_key(|x| (x.1.obj, x.1.edge, x.1.segment));
+    }
+    v.into_iter().map(|x| x.1).collect()
+}
+
+/// The triangles nearest to the cursor (all of them when there are few), in canonical order.
+fn nearest_triangles(all: &[GTriangle]) -> Vec<GTriangle> {
+    let mut v: Vec<(f64, GTriangle)> = all
+        .iter()
+        .map(|t| {
+            let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, t.a, t.b, t.c);
+            (q.length(), *t)
+        })
+        .collect();
+    if v.len() > MAX_INTERSECTION_PRIMITIVES {
+        v.sort_by(|a, b| {
+            a.0.total_cmp(&b.0)
+                .then((a.1.obj, a.1.triangle).cmp(&(b.1.obj, b.1.triangle)))
+        });
+        v.truncate(MAX_INTERSECTION_PRIMITIVES);
+        v.sort_by_key(|x| (x.1.obj, x.1.triangle));
+    }
+    v.into_iter().map(|x| x.1).collect()
+}
+
 /// Whether two segments are neighbours on the same polyline (they share an end point).
 fn same_polyline_neighbours(x: &GSegment, y: &GSegment) -> bool {
     x.obj == y.obj
@@ -422,8 +460,13 @@ pub(crate) fn generate(
 
     // Intersections of two edges in 3D.
     if modes.contains(SnapMode::Intersection) {
-        for (x_i, x) in g.segments.iter().enumerate() {
-            for y in &g.segments[x_i + 1..] {
+        let segments = nearest_segments(&g.segments, |s| {
+            geom::closest_point_on_segment(DVec3::ZERO, s.a, s.b)
+                .0
+                .length()
+        });
+        for (x_i, x) in segments.iter().enumerate() {
+            for y in &segments[x_i + 1..] {
                 if same_polyline_neighbours(x, y) {
                     continue;
                 }
@@ -468,7 +511,12 @@ pub(crate) fn generate(
                 let d = p - plane.origin;
                 DVec2::new(d.dot(plane.u), d.dot(plane.v))
             };
-            let ls = &g.line_segments;
+            let ls = nearest_segments(&g.line_segments, |s| {
+                let f = |p: DVec3| p - plane.n * p.dot(plane.n);
+                geom::closest_point_on_segment(DVec3::ZERO, f(s.a), f(s.b))
+                    .0
+                    .length()
+            });
             for (x_i, x) in ls.iter().enumerate() {
                 for y in &ls[x_i + 1..] {
                     if same_polyline_neighbours(x, y) {
@@ -522,8 +570,9 @@ pub(crate) fn generate(
             }
         }
         // An edge piercing a face of another object.
-        for s in &g.segments {
-            for tri in &g.triangles {
+        let triangles = nearest_triangles(&g.triangles);
+        for s in &segments {
+            for tri in &triangles {
                 if s.obj == tri.obj {
                     continue;
                 }

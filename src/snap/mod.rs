@@ -8,6 +8,33 @@
 //! the previous winner for hysteresis). It returns the winning [`Snap`] and, on request, every
 //! [`SnapCandidate`] with the [`SnapRule`] that decided against it.
 //!
+//! ```
+//! use glam::{DAffine3, DVec3};
+//! use pickcube::snap::{SnapContext, SnapDesc, SnapMode, SnapModes};
+//! use pickcube::{Cursor, MeshDesc, PickRequest, Polylines, Positions, Scene};
+//!
+//! // A sketch line from (0, 0, 0) to (2, 0, 0).
+//! let positions = [0.0f32, 0.0, 0.0, 2.0, 0.0, 0.0];
+//! let (offsets, indices) = ([0u32, 2], [0u32, 1]);
+//! let desc = MeshDesc::new(Positions::packed_f32(&positions), &[])
+//!     .with_edges(Polylines { offsets: &offsets, indices: &indices });
+//! let mut scene = Scene::new();
+//! let mesh = scene.add_mesh(&desc)?;
+//! scene.add_object(mesh, DAffine3::IDENTITY, 0)?;
+//! let snapshot = scene.commit();
+//!
+//! let mut cursor = Cursor::new(PickRequest::default())?;
+//! let mut ctx = SnapContext::new();
+//! let snap_desc = SnapDesc { modes: SnapModes::ALL, tolerance: 0.1, ..SnapDesc::default() };
+//! // The nearest point of the line is closer, but the midpoint is a precise snap.
+//! let snap = cursor
+//!     .snap(&snapshot, DVec3::new(1.04, 0.02, 0.0), &snap_desc, &mut ctx)?
+//!     .expect("a snap");
+//! assert_eq!(snap.mode, SnapMode::Midpoint);
+//! assert_eq!(snap.point, DVec3::new(1.0, 0.0, 0.0));
+//! # Ok::<(), pickcube::Error>(())
+//! ```
+//!
 //! # Modes
 //!
 //! Every candidate lies within the tolerance of the cursor (world distance from the cursor to
@@ -46,7 +73,8 @@ use crate::error::{Error, Result};
 use crate::query::{Hit, Ray};
 use crate::scene::Snapshot;
 
-pub use context::{EdgeCircle, SnapContext, SnapPoints};
+pub use candidates::{MAX_INTERSECTION_PRIMITIVES, SNAP_ANGLES_DEGREES};
+pub use context::{EdgeCircle, HOVER_HISTORY, SnapContext, SnapPoints};
 
 /// Number of snap modes (including the ORTHO and POLAR constraints).
 pub const SNAP_MODE_COUNT: usize = 14;
@@ -66,7 +94,8 @@ impl SnapModes {
     /// Points at 0, 30, 45, 60, 90, ... 330 degrees on circular edges.
     pub const ANGLE: Self = Self(1 << 3);
     /// Intersections of two edges (3D, apparent in the working plane) and of an edge with a
-    /// face of another object.
+    /// face of another object. Only the [`MAX_INTERSECTION_PRIMITIVES`] segments and
+    /// triangles nearest to the cursor are paired, which bounds the cost in dense regions.
     pub const INTERSECTION: Self = Self(1 << 4);
     /// The foot of the perpendicular from the reference point onto an edge or face.
     pub const PERPENDICULAR: Self = Self(1 << 5);
