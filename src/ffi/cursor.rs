@@ -16,7 +16,7 @@ use crate::query::{EntityFilter, Hit, PickRequest, Priority, Ray, RegionShape};
 /// Marks a live `PickcubeCursor`.
 const CURSOR_MAGIC: u64 = 0x5049_434B_4355_5253; // "PICKCURS"
 
-struct CursorState {
+pub(super) struct CursorState {
     cursor: Cursor,
     /// Reused by `pickcube_cursor_pick_all`, so repeated calls do not allocate.
     hits: Vec<Hit>,
@@ -34,12 +34,12 @@ struct CursorState {
 #[repr(C)]
 pub struct PickcubeCursor {
     magic: u64,
-    state: Mutex<CursorState>,
+    pub(super) state: Mutex<CursorState>,
 }
 
 impl PickcubeCursor {
     /// Exclusive use of the cursor, or `Busy` without waiting.
-    fn lock(&self) -> Result<MutexGuard<'_, CursorState>> {
+    pub(super) fn lock(&self) -> Result<MutexGuard<'_, CursorState>> {
         match self.state.try_lock() {
             Ok(state) => Ok(state),
             Err(TryLockError::WouldBlock) => Err(Error::new(

@@ -25,6 +25,9 @@ mod cursor;
 // Guard and pointer checks (nothing exported).
 mod boundary;
 
+#[cfg(test)]
+mod tests;
+
 pub use cursor::*;
 pub use info::*;
 pub use scene::*;
