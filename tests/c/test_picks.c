@@ -246,6 +246,20 @@ static void test_explicit_vertices_and_face_ids(void) {
     CHECK(hit.kind == PICKCUBE_ENTITY_EDGE);
     hit = pick(cursor, scene, 0.03, 0.03, 0.0);
     CHECK(hit.kind == PICKCUBE_ENTITY_VERTEX && hit.element == 0);
+    pickcube_scene_release(scene);
+    /* An explicitly empty vertex list (non-NULL pointer, count 0): no vertices at all. */
+    d = pc_quad_desc();
+    d.vertices = vertices;
+    d.vertex_count = 0;
+    scene = scene_with(&d, 1, NULL, NULL);
+    hit = pick(cursor, scene, 0.03, 0.03, 0.0);
+    CHECK(hit.kind == PICKCUBE_ENTITY_EDGE);
+    pickcube_scene_release(scene);
+    /* NULL: the derived vertices (the corners). */
+    d.vertices = NULL;
+    scene = scene_with(&d, 1, NULL, NULL);
+    hit = pick(cursor, scene, 0.03, 0.03, 0.0);
+    CHECK(hit.kind == PICKCUBE_ENTITY_VERTEX && hit.element == 0);
     pickcube_cursor_release(cursor);
     pickcube_scene_release(scene);
 }
