@@ -135,14 +135,41 @@ fn a_slow_sweep_hits_the_cache_and_walks_the_trees_less() {
     let (c, f) = (cached.stats(), fresh.stats());
     assert_eq!((c.picks, f.picks), (400, 400));
     assert!(c.cache_hits > 300, "cache hits {}", c.cache_hits);
-    // Cached picks do not walk the trees at all; only rebuilds do.
+    // Neutral zones skip the (empty) vertex and edge searches and the warm start prunes the
+    // face search from the root on.
     assert!(
-        c.nodes_visited * 2 < f.nodes_visited,
+        c.nodes_visited < f.nodes_visited,
         "cached {} vs fresh {} node visits",
         c.nodes_visited,
         f.nodes_visited
     );
     assert_eq!(f.cache_hits, 0);
+}
+
+/// Hovering in empty space near an object: after the first pick every search is skipped.
+#[test]
+fn hovering_in_empty_space_costs_no_tree_search() {
+    let b = box_mesh(DVec3::ZERO, DVec3::ONE);
+    let mut scene = Scene::new();
+    let mesh = scene.add_mesh(&b.desc()).unwrap();
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let snapshot = scene.commit();
+    let request = PickRequest {
+        pick_distance: 0.02,
+        ..PickRequest::default()
+    };
+    let mut cursor = Cursor::new(request).unwrap();
+    for step in 0..200 {
+        let p = DVec3::new(0.5 + 0.001 * step as f64, 0.5, 1.5);
+        assert_eq!(cursor.pick(&snapshot, p).unwrap(), None);
+        if step == 0 {
+            cursor.reset_stats();
+        }
+    }
+    let stats = cursor.stats();
+    // The zone is re-measured when the cursor nears its edge: once or twice along this path.
+    assert!(stats.cache_hits >= 195, "{stats:?}");
+    assert_eq!(stats.exact_computations, 0, "{stats:?}");
 }
 
 /// An edit far from the cursor keeps the cache; an edit near it rebuilds it.

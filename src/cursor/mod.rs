@@ -148,6 +148,12 @@ impl Cursor {
         self.stats
     }
 
+    /// Clears the statistics only (the cache stays warm).
+    pub fn reset_stats(&mut self) {
+        self.stats = CursorStats::default();
+        self.scratch.counters = Default::default();
+    }
+
     /// Clears statistics, the coherence cache and the sticky hit.
     pub fn reset(&mut self) {
         self.stats = CursorStats::default();

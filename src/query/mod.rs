@@ -17,7 +17,10 @@ use glam::{DQuat, DVec3};
 use crate::error::{Error, Result};
 use crate::scene::{MeshId, ObjectId};
 
-pub(crate) use pick::{ObjectFrame, QueryFrame, candidate_objects, inside_directions};
+pub(crate) use pick::{
+    Candidate, ObjectFrame, QueryFrame, best_of_kinds_from, candidate_objects, clearance, finish,
+    inside_directions, interior_hits, kind_passes,
+};
 pub use pick::{QueryScratch, pick, pick_all};
 pub use ray::pick_ray;
 pub(crate) use ray::ray_frame;

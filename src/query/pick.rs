@@ -190,11 +190,11 @@ impl<'a> ObjectFrame<'a> {
 
 /// A candidate during traversal: enough to rank it and to build the hit afterwards.
 #[derive(Clone, Copy, Debug)]
-struct Candidate {
-    hit: Hit,
+pub(crate) struct Candidate {
+    pub hit: Hit,
     /// Object slot and primitive slot in its tree, to compute the normal at the end.
-    slot: u32,
-    primitive: u32,
+    pub slot: u32,
+    pub primitive: u32,
 }
 
 /// Builds a hit skeleton for ranking; geometry fields are filled in by the caller.
@@ -291,7 +291,21 @@ fn best_of_kinds(
     kinds: &[EntityKind],
     scratch: &mut QueryScratch,
 ) -> Option<Candidate> {
-    let mut best: Option<Candidate> = None;
+    best_of_kinds_from(snapshot, request, frame, kinds, scratch, None)
+}
+
+/// [`best_of_kinds`] starting from a known candidate (a warm start: its distance prunes the
+/// search from the first node on). `start` must be a genuine candidate at this position: the
+/// result is the best of it and everything the search finds.
+pub(crate) fn best_of_kinds_from(
+    snapshot: &Snapshot,
+    request: &PickRequest,
+    frame: &QueryFrame,
+    kinds: &[EntityKind],
+    scratch: &mut QueryScratch,
+    start: Option<Candidate>,
+) -> Option<Candidate> {
+    let mut best: Option<Candidate> = start;
     for &(box_distance_sq, slot) in &scratch.objects {
         let current = best.map_or(f64::INFINITY, |b| prune_key(b.hit.distance));
         if box_distance_sq > current {
@@ -367,35 +381,6 @@ fn search_kind(
 }
 
 impl ObjectFrame<'_> {
-    /// World-space bounds of primitive slot `i` of the `kind` tree, widened by a relative
-    /// rounding allowance.
-    pub(crate) fn primitive_world_bounds(&self, kind: EntityKind, i: usize) -> (DVec3, DVec3) {
-        let mesh = &self.instance.mesh;
-        let trees = &mesh.trees;
-        let world = |v: u32| {
-            self.instance
-                .to_world
-                .transform_point3(mesh.positions[v as usize].as_dvec3())
-        };
-        let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
-        let mut add = |v: u32| {
-            let p = world(v);
-            lo = lo.min(p);
-            hi = hi.max(p);
-        };
-        match kind {
-            EntityKind::Vertex => add(trees.vertex_points[i]),
-            EntityKind::Edge => {
-                add(trees.edge_segments[i].a);
-                add(trees.edge_segments[i].b);
-            }
-            EntityKind::Face => trees.face_corners[i].into_iter().for_each(&mut add),
-            EntityKind::Interior => {}
-        }
-        let slack = (lo.abs().max(hi.abs()).max_element() + (hi - lo).max_element()) * 1e-12;
-        (lo - slack, hi + slack)
-    }
-
     /// Exact evaluation of primitive slot `i` of the `kind` tree: the hit (nearest point,
     /// distance, element) when its squared distance is at most `key` and, if `in_region` is
     /// set, it meets the region. The one place where primitives are evaluated, so fresh picks,
@@ -479,7 +464,7 @@ impl ObjectFrame<'_> {
 }
 
 /// Kinds searched in order under each priority, restricted to the filter.
-fn kind_passes(request: &PickRequest) -> ([EntityKind; 3], usize, bool) {
+pub(crate) fn kind_passes(request: &PickRequest) -> ([EntityKind; 3], usize, bool) {
     let mut kinds = [EntityKind::Vertex; 3];
     let mut n = 0;
     for kind in [EntityKind::Vertex, EntityKind::Edge, EntityKind::Face] {
@@ -491,7 +476,7 @@ fn kind_passes(request: &PickRequest) -> ([EntityKind; 3], usize, bool) {
     (kinds, n, request.priority == Priority::Topology)
 }
 
-fn finish(snapshot: &Snapshot, frame: &QueryFrame, candidate: Candidate) -> Hit {
+pub(crate) fn finish(snapshot: &Snapshot, frame: &QueryFrame, candidate: Candidate) -> Hit {
     let mut hit = candidate.hit;
     if hit.kind == EntityKind::Face {
         let instance = snapshot
@@ -706,7 +691,7 @@ pub(crate) fn is_inside(object: &ObjectFrame<'_>, counters: &mut TraversalCounte
 
 /// Interior hits for every candidate object that contains the cursor: the nearest surface
 /// point (unbounded search) as point, its face as element, the depth as distance.
-fn interior_hits(
+pub(crate) fn interior_hits(
     snapshot: &Snapshot,
     frame: &QueryFrame,
     scratch: &mut QueryScratch,
@@ -770,4 +755,54 @@ fn interior_hits(
             out.push(hit);
         }
     }
+}
+
+/// Distance from `position` to the nearest entity of `kind` among the objects visible to the
+/// request, searched up to `cap` (returns `cap` when nothing is closer). The neutral zone of an
+/// empty kind: while the cursor stays within `clearance − r` of `position` (r = the region's
+/// circumradius), no entity of that kind can meet the region.
+pub(crate) fn clearance(
+    snapshot: &Snapshot,
+    request: &PickRequest,
+    position: DVec3,
+    kind: EntityKind,
+    cap: f64,
+    scratch: &mut QueryScratch,
+) -> f64 {
+    let ball = PickRequest {
+        shape: RegionShape::Sphere,
+        pick_distance: cap,
+        ..*request
+    };
+    let frame = QueryFrame::new(&ball, position);
+    candidate_objects(snapshot, &ball, &frame, scratch);
+    let mut nearest = cap;
+    for &(box_distance_sq, slot) in &scratch.objects {
+        if box_distance_sq > prune_key(nearest) {
+            break;
+        }
+        let instance = snapshot.slot(slot).expect("candidate slots are live");
+        let object = ObjectFrame::new(instance, &frame);
+        let Some(tree) = instance.mesh.trees.tree(kind) else {
+            continue;
+        };
+        let mut key = prune_key(nearest);
+        traverse(
+            tree,
+            &mut key,
+            &mut scratch.counters,
+            |lo, hi| object.distance_bound(lo, hi),
+            |first, count, key| {
+                for i in first..first + count {
+                    if let Some(hit) = object.primitive(&frame, kind, i, *key, false) {
+                        if hit.distance < nearest {
+                            nearest = hit.distance;
+                            *key = prune_key(nearest);
+                        }
+                    }
+                }
+            },
+        );
+    }
+    nearest
 }
