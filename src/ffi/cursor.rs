@@ -9,7 +9,7 @@ use super::boundary::{
 };
 use super::scene::{PickcubeScene, scene_ref};
 use super::types::*;
-use crate::cursor::Cursor;
+use crate::cursor::{Cursor, CursorStats};
 use crate::error::{Error, ErrorKind, Result};
 use crate::query::{EntityFilter, Hit, PickRequest, Priority, Ray, RegionShape};
 
@@ -20,6 +20,53 @@ pub(super) struct CursorState {
     cursor: Cursor,
     /// Reused by `pickcube_cursor_pick_all`, so repeated calls do not allocate.
     hits: Vec<Hit>,
+    /// Serial of the scene of the last pick (0: none yet).
+    scene: u64,
+    /// Statistics of the cursor's work before its cache was last dropped for a scene change.
+    carried: CursorStats,
+}
+
+impl CursorState {
+    fn new(cursor: Cursor) -> Self {
+        Self {
+            cursor,
+            hits: Vec::new(),
+            scene: 0,
+            carried: CursorStats::default(),
+        }
+    }
+
+    /// Prepares a pick of `scene`: a cursor's cached state describes the scene it last
+    /// picked, so moving to another scene starts from a clean cache (keeping the statistics).
+    fn prepare(&mut self, scene: &PickcubeScene) {
+        if self.scene != scene.serial {
+            if self.scene != 0 {
+                let s = self.cursor.stats();
+                self.carried.picks += s.picks;
+                self.carried.cache_hits += s.cache_hits;
+                self.carried.exact_computations += s.exact_computations;
+                self.carried.nodes_visited += s.nodes_visited;
+                self.cursor.reset();
+            }
+            self.scene = scene.serial;
+        }
+    }
+
+    fn stats(&self) -> CursorStats {
+        let s = self.cursor.stats();
+        CursorStats {
+            picks: self.carried.picks + s.picks,
+            cache_hits: self.carried.cache_hits + s.cache_hits,
+            exact_computations: self.carried.exact_computations + s.exact_computations,
+            nodes_visited: self.carried.nodes_visited + s.nodes_visited,
+        }
+    }
+
+    fn reset(&mut self) {
+        self.cursor.reset();
+        self.hits.clear();
+        self.carried = CursorStats::default();
+    }
 }
 
 /// A cursor: pick settings (shape, pick distance, filter, priority, object mask), reusable
@@ -50,8 +97,9 @@ impl PickcubeCursor {
                 // A panic inside an earlier call left the cursor's scratch state behind;
                 // nothing in it must survive, so clear it and carry on.
                 let mut state = poisoned.into_inner();
-                state.hits.clear();
-                state.cursor.reset();
+                let carried = state.stats();
+                state.reset();
+                state.carried = carried;
                 self.state.clear_poison();
                 Ok(state)
             }
@@ -203,10 +251,7 @@ pub unsafe extern "C" fn pickcube_cursor_create(
         let cursor = Cursor::new(request)?;
         let boxed = Box::new(PickcubeCursor {
             magic: CURSOR_MAGIC,
-            state: Mutex::new(CursorState {
-                cursor,
-                hits: Vec::new(),
-            }),
+            state: Mutex::new(CursorState::new(cursor)),
         });
         out.write(Box::into_raw(boxed));
         Ok(())
@@ -284,9 +329,7 @@ pub unsafe extern "C" fn pickcube_cursor_reset(cursor: *mut PickcubeCursor) -> P
     guard("pickcube_cursor_reset", || {
         // SAFETY: `cursor` is NULL or a live cursor (this function's safety contract).
         let cursor = unsafe { cursor_ref(cursor) }?;
-        let mut state = cursor.lock()?;
-        state.cursor.reset();
-        state.hits.clear();
+        cursor.lock()?.reset();
         Ok(())
     })
 }
@@ -308,7 +351,7 @@ pub unsafe extern "C" fn pickcube_cursor_stats(
         let cursor = unsafe { cursor_ref(cursor) }?;
         // SAFETY: `out` is NULL or writable (this function's safety contract).
         let out = unsafe { Out::new(out, "out") }?;
-        let stats = cursor.lock()?.cursor.stats();
+        let stats = cursor.lock()?.stats();
         out.write(PickcubeCursorStats {
             picks: stats.picks,
             cache_hits: stats.cache_hits,
@@ -379,6 +422,7 @@ pub unsafe extern "C" fn pickcube_cursor_pick(
         // SAFETY: `out` is NULL or writable (this function's safety contract).
         let out = unsafe { Out::new(out, "out") }?;
         let mut state = cursor.lock()?;
+        state.prepare(scene);
         let snapshot = scene.shared.snapshot();
         let hit = state.cursor.pick(&snapshot, dvec3(position))?;
         out.write(hit.as_ref().map_or_else(PickcubeHit::default, hit_to_c));
@@ -424,6 +468,7 @@ pub unsafe extern "C" fn pickcube_cursor_pick_ray(
             max_distance: ray.max_distance,
         };
         let mut state = cursor.lock()?;
+        state.prepare(scene);
         let snapshot = scene.shared.snapshot();
         let hit = state.cursor.pick_ray(&snapshot, &ray)?;
         out.write(hit.as_ref().map_or_else(PickcubeHit::default, hit_to_c));
@@ -474,6 +519,7 @@ pub unsafe extern "C" fn pickcube_cursor_pick_all(
         let count = unsafe { Out::new(count, "count") }?;
         let mut guard = cursor.lock()?;
         let state = &mut *guard;
+        state.prepare(scene);
         let snapshot = scene.shared.snapshot();
         state
             .cursor

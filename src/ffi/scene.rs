@@ -1,5 +1,7 @@
 //! Scenes, meshes, objects and transforms.
 
+use std::sync::atomic::{AtomicU64, Ordering};
+
 use glam::DAffine3;
 
 use super::boundary::{Out, check_magic, guard, guard_value, input_ref, input_slice, read_sized};
@@ -20,8 +22,13 @@ const SCENE_MAGIC: u64 = 0x5049_434B_5343_4E45; // "PICKSCNE"
 #[repr(C)]
 pub struct PickcubeScene {
     magic: u64,
+    /// Unique among all scenes of the process (never reused), so a cursor can tell that it
+    /// is now picking a different scene.
+    pub(crate) serial: u64,
     pub(crate) shared: SharedScene,
 }
+
+static NEXT_SCENE_SERIAL: AtomicU64 = AtomicU64::new(1);
 
 /// Checks a scene pointer and borrows the scene.
 ///
@@ -56,6 +63,7 @@ pub unsafe extern "C" fn pickcube_scene_create(out: *mut *mut PickcubeScene) -> 
         let out = unsafe { Out::new(out, "out") }?;
         let scene = Box::new(PickcubeScene {
             magic: SCENE_MAGIC,
+            serial: NEXT_SCENE_SERIAL.fetch_add(1, Ordering::Relaxed),
             shared: SharedScene::new(),
         });
         out.write(Box::into_raw(scene));

@@ -644,6 +644,35 @@ static void test_empty_and_degenerate(void) {
     pickcube_scene_release(b);
 }
 
+/* One cursor used with several scenes: no state of one scene leaks into picks of another,
+ * even when both are at the same commit number with objects in the same slots. */
+static void test_one_cursor_many_scenes(void) {
+    static const uint32_t no_vertices[1] = {0};
+    PickcubeMeshDesc bare = pc_quad_desc();
+    PickcubeScene *a, *b;
+    PickcubeCursor *cursor = pc_cursor(0.1);
+    PickcubeCursorStats stats;
+    int i;
+    bare.vertices = no_vertices;
+    bare.vertex_count = 0;
+    a = scene_with(&bare, 1, NULL, NULL);
+    b = pc_quad_scene(NULL, NULL);
+    for (i = 0; i < 3; i++) {
+        PickcubeHit ha = pick(cursor, a, 0.03, 0.03, 0.0);
+        PickcubeHit hb = pick(cursor, b, 0.03, 0.03, 0.0);
+        PickcubeHit hb2 = pick(cursor, b, 0.031, 0.03, 0.0);
+        CHECK(ha.kind == PICKCUBE_ENTITY_EDGE && ha.user_data == 1);
+        CHECK(hb.kind == PICKCUBE_ENTITY_VERTEX && hb.element == 0 && hb.user_data == 7);
+        CHECK(hb2.kind == PICKCUBE_ENTITY_VERTEX && hb2.element == 0);
+    }
+    /* The statistics count every pick across the scene changes. */
+    CHECK_OK(pickcube_cursor_stats(cursor, &stats));
+    CHECK_EQ_U64(stats.picks, 9);
+    pickcube_cursor_release(cursor);
+    pickcube_scene_release(a);
+    pickcube_scene_release(b);
+}
+
 int main(void) {
     printf("test_picks\n");
     RUN(test_quad_vertex_beats_nearer_edge_and_face);
@@ -664,5 +693,6 @@ int main(void) {
     RUN(test_instances_and_ties);
     RUN(test_strided_positions);
     RUN(test_empty_and_degenerate);
+    RUN(test_one_cursor_many_scenes);
     return pc_finish("test_picks");
 }
