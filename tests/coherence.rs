@@ -276,3 +276,25 @@ fn stickiness_follows_its_documented_rule() {
         }
     }
 }
+
+/// One cursor used on two scenes in turn (both at the same commit number) never mixes them.
+#[test]
+fn one_cursor_on_two_scenes_keeps_them_apart() {
+    let mut rng = Rng::new(77);
+    let mut a = random_scene(&mut rng, DVec3::ZERO);
+    let mut b = random_scene(&mut rng, DVec3::ZERO);
+    let (sa, sb) = (a.scene.commit(), b.scene.commit());
+    assert_eq!(sa.commit_number(), sb.commit_number());
+    let request = PickRequest {
+        pick_distance: 0.3,
+        ..PickRequest::default()
+    };
+    let mut cursor = Cursor::new(request).unwrap();
+    for step in 0..200 {
+        let p = DVec3::new(-2.0 + 0.02 * step as f64, 0.1, 0.2);
+        let snapshot = if step % 2 == 0 { &sa } else { &sb };
+        let got = cursor.pick(snapshot, p).unwrap();
+        let want = oracle::pick(snapshot, &request, p).unwrap();
+        assert_same_hit(got.as_ref(), want.as_ref(), &format!("step {step}"));
+    }
+}

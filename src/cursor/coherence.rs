@@ -30,7 +30,7 @@ use crate::error::Result;
 use crate::query::{
     Candidate, EntityKind, Hit, ObjectFrame, PickRequest, QueryFrame, QueryScratch, RegionShape,
     best_of_kinds_from, candidate_objects, check_position, clearance, compare_hits, finish,
-    interior_hits, kind_passes,
+    inside_objects, interior_hit, kind_passes,
 };
 use crate::scene::{ObjectId, Snapshot};
 
@@ -69,8 +69,22 @@ struct Winner {
 /// Per-cursor coherence state.
 #[derive(Debug, Default)]
 pub(crate) struct Coherence {
+    /// The scene the state below belongs to: a cursor may pick several scenes in turn.
+    scene: Option<u64>,
     request: Option<PickRequest>,
     zones: [Option<NeutralZone>; 3],
+    /// Picks each zone has answered since it was measured.
+    zone_uses: [u32; 3],
+    /// Measurements to skip (and the current back-off length) after zones that paid nothing:
+    /// among dense vertices and edges a zone may not outlive one step, and measuring it would
+    /// only add work.
+    backoff: [u32; 3],
+    backoff_len: [u32; 3],
+    /// Bumped whenever the face zone changes; the inside set below is valid for one stamp.
+    face_zone_stamp: u64,
+    /// Objects containing the cursor, valid while the face zone that was current when they
+    /// were computed still holds (the cursor cannot cross a surface without coming near it).
+    inside: Option<(u64, Vec<u32>)>,
     winner: Option<Winner>,
     last_position: Option<DVec3>,
     step_estimate: Option<f64>,
@@ -139,21 +153,35 @@ impl Coherence {
             return false;
         };
         let slack = 1e-12 * (zone.centre.abs().max_element() + 1.0) + 1e-9 * zone.clearance;
-        if zone.centre.distance(position) + circumradius(request) * (1.0 + 1e-9) + slack
-            >= zone.clearance
-        {
+        let inside = zone.centre.distance(position) + circumradius(request) * (1.0 + 1e-9) + slack
+            < zone.clearance;
+        let valid = inside
+            && (zone.commit == snapshot.commit_number()
+                || nearby_objects(snapshot, request, zone.centre, zone.clearance, scratch)
+                    == zone.objects);
+        if !valid {
+            self.drop_zone(index);
             return false;
         }
-        if zone.commit != snapshot.commit_number() {
-            let now = nearby_objects(snapshot, request, zone.centre, zone.clearance, scratch);
-            let zone = self.zones[index].as_mut().expect("checked above");
-            if now != zone.objects {
-                self.zones[index] = None;
-                return false;
-            }
-            zone.commit = snapshot.commit_number();
-        }
+        let zone = self.zones[index].as_mut().expect("checked above");
+        zone.commit = snapshot.commit_number();
+        self.zone_uses[index] += 1;
         true
+    }
+
+    /// Forgets a zone; one that answered fewer than two picks lengthens the back-off.
+    fn drop_zone(&mut self, index: usize) {
+        if self.zones[index].take().is_some() {
+            if self.zone_uses[index] < 2 {
+                self.backoff_len[index] = (self.backoff_len[index] * 2).clamp(1, 64);
+                self.backoff[index] = self.backoff_len[index];
+            } else {
+                self.backoff_len[index] = 0;
+            }
+            if index == 2 {
+                self.face_zone_stamp += 1;
+            }
+        }
     }
 
     /// Measures and stores the neutral zone of `kind` at `position` (after a search found no
@@ -166,11 +194,20 @@ impl Coherence {
         position: DVec3,
         scratch: &mut QueryScratch,
     ) {
+        let index = kind_index(kind);
+        if self.backoff[index] > 0 {
+            self.backoff[index] -= 1;
+            return;
+        }
         let h = request.pick_distance;
         let step = self.step_estimate.unwrap_or(h * 0.25);
         let cap = circumradius(request) + (CAP_STEPS * step).max(CAP_MIN * h);
         let clearance = clearance(snapshot, request, position, kind, cap, scratch);
-        self.zones[kind_index(kind)] = if clearance > circumradius(request) * 1.01 {
+        self.zone_uses[index] = 0;
+        if index == 2 {
+            self.face_zone_stamp += 1;
+        }
+        self.zones[index] = if clearance > circumradius(request) * 1.01 {
             Some(NeutralZone {
                 centre: position,
                 clearance,
@@ -217,9 +254,10 @@ impl Coherence {
     ) -> Result<Option<Hit>> {
         check_position(position, "pick")?;
         request.validate()?;
-        if self.request != Some(*request) {
+        if self.request != Some(*request) || self.scene != Some(snapshot.scene_serial()) {
             *self = Coherence::default();
             self.request = Some(*request);
+            self.scene = Some(snapshot.scene_serial());
         }
         let h = request.pick_distance;
         if let Some(last) = self.last_position {
@@ -287,11 +325,25 @@ impl Coherence {
             return Ok(Some(finish(snapshot, &frame, candidate)));
         }
         if request.filter.contains(EntityKind::Interior) {
-            candidate_objects(snapshot, request, &frame, scratch);
-            let mut inside = Vec::new();
-            interior_hits(snapshot, &frame, scratch, &mut inside);
+            // The set of objects containing the cursor only changes when it crosses a surface,
+            // which it cannot do while the face zone holds.
+            let face_zone_holds = request.filter.contains(EntityKind::Face)
+                && self.zones[2].as_ref().is_some_and(|z| {
+                    z.centre.distance(position) + 1e-9 * z.clearance < z.clearance
+                });
+            let stamp = self.face_zone_stamp;
+            let inside = match &self.inside {
+                Some((s, slots)) if face_zone_holds && *s == stamp => slots.clone(),
+                _ => {
+                    candidate_objects(snapshot, request, &frame, scratch);
+                    let slots = inside_objects(snapshot, &frame, scratch);
+                    self.inside = face_zone_holds.then(|| (stamp, slots.clone()));
+                    slots
+                }
+            };
             return Ok(inside
                 .into_iter()
+                .filter_map(|slot| interior_hit(snapshot, &frame, slot, &mut scratch.counters))
                 .min_by(|a, b| compare_hits(request.priority, a, b)));
         }
         Ok(None)

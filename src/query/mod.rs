@@ -19,7 +19,7 @@ use crate::scene::{MeshId, ObjectId};
 
 pub(crate) use pick::{
     Candidate, ObjectFrame, QueryFrame, best_of_kinds_from, candidate_objects, clearance, finish,
-    inside_directions, interior_hits, kind_passes,
+    inside_directions, inside_objects, interior_hit, kind_passes,
 };
 pub use pick::{QueryScratch, pick, pick_all};
 pub use ray::pick_ray;

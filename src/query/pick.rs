@@ -697,64 +697,87 @@ pub(crate) fn interior_hits(
     scratch: &mut QueryScratch,
     out: &mut Vec<Hit>,
 ) {
+    for slot in inside_objects(snapshot, frame, scratch) {
+        out.extend(interior_hit(snapshot, frame, slot, &mut scratch.counters));
+    }
+}
+
+/// Slots of the candidate objects (in `scratch.objects`) whose closed mesh contains the cursor.
+pub(crate) fn inside_objects(
+    snapshot: &Snapshot,
+    frame: &QueryFrame,
+    scratch: &mut QueryScratch,
+) -> Vec<u32> {
+    let mut inside = Vec::new();
     for &(box_distance_sq, slot) in &scratch.objects {
         if box_distance_sq > 0.0 {
             continue; // the cursor is outside this object's box
         }
         let instance = snapshot.slot(slot).expect("candidate slots are live");
         let object = ObjectFrame::new(instance, frame);
-        if !is_inside(&object, &mut scratch.counters) {
-            continue;
-        }
-        let trees = &instance.mesh.trees;
-        let mut best: Option<(f64, usize, DVec3)> = None;
-        let mut key = f64::INFINITY;
-        traverse(
-            &trees.faces,
-            &mut key,
-            &mut scratch.counters,
-            |lo, hi| object.distance_bound(lo, hi),
-            |first, count, key| {
-                for i in first..first + count {
-                    let c = trees.face_corners[i];
-                    let (a, b, cc) = (
-                        object.vertex(c[0]),
-                        object.vertex(c[1]),
-                        object.vertex(c[2]),
-                    );
-                    let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
-                    let distance = q.length();
-                    let triangle = trees.face_triangles[i];
-                    let better = match best {
-                        None => true,
-                        Some((d, slot_i, _)) => {
-                            distance < d
-                                || (distance == d && triangle < trees.face_triangles[slot_i])
-                        }
-                    };
-                    if better {
-                        best = Some((distance, i, q));
-                        *key = prune_key(distance);
-                    }
-                }
-            },
-        );
-        if let Some((distance, i, q)) = best {
-            let triangle = trees.face_triangles[i];
-            let face = instance.mesh.topology.triangle_faces[triangle as usize];
-            let mut hit = skeleton(
-                instance,
-                EntityKind::Interior,
-                face,
-                triangle,
-                distance,
-                -1.0,
-            );
-            hit.point = frame.to_world(q);
-            hit.normal = object.world_normal(i);
-            out.push(hit);
+        if is_inside(&object, &mut scratch.counters) {
+            inside.push(slot);
         }
     }
+    inside
+}
+
+/// The interior hit of an object known to contain the cursor: the nearest surface point
+/// (unbounded search) as point, its face as element, the depth as distance.
+pub(crate) fn interior_hit(
+    snapshot: &Snapshot,
+    frame: &QueryFrame,
+    slot: u32,
+    counters: &mut TraversalCounters,
+) -> Option<Hit> {
+    let instance = snapshot.slot(slot)?;
+    let object = ObjectFrame::new(instance, frame);
+    let trees = &instance.mesh.trees;
+    let mut best: Option<(f64, usize, DVec3)> = None;
+    let mut key = f64::INFINITY;
+    traverse(
+        &trees.faces,
+        &mut key,
+        counters,
+        |lo, hi| object.distance_bound(lo, hi),
+        |first, count, key| {
+            for i in first..first + count {
+                let c = trees.face_corners[i];
+                let (a, b, cc) = (
+                    object.vertex(c[0]),
+                    object.vertex(c[1]),
+                    object.vertex(c[2]),
+                );
+                let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
+                let distance = q.length();
+                let triangle = trees.face_triangles[i];
+                let better = match best {
+                    None => true,
+                    Some((d, slot_i, _)) => {
+                        distance < d || (distance == d && triangle < trees.face_triangles[slot_i])
+                    }
+                };
+                if better {
+                    best = Some((distance, i, q));
+                    *key = prune_key(distance);
+                }
+            }
+        },
+    );
+    let (distance, i, q) = best?;
+    let triangle = trees.face_triangles[i];
+    let face = instance.mesh.topology.triangle_faces[triangle as usize];
+    let mut hit = skeleton(
+        instance,
+        EntityKind::Interior,
+        face,
+        triangle,
+        distance,
+        -1.0,
+    );
+    hit.point = frame.to_world(q);
+    hit.normal = object.world_normal(i);
+    Some(hit)
 }
 
 /// Distance from `position` to the nearest entity of `kind` among the objects visible to the

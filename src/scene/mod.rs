@@ -7,7 +7,7 @@
 
 mod transform;
 
-use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, RwLock};
 
 use glam::{DAffine3, DVec3};
@@ -54,6 +54,8 @@ const GENERATION_BITS: u32 = 19;
 const KIND_OBJECT: u64 = 1 << 51;
 
 static NEXT_SCENE_TAG: AtomicU32 = AtomicU32::new(1);
+/// Unique per scene for the life of the process (unlike the 12-bit tag inside ids).
+static NEXT_SCENE_SERIAL: AtomicU64 = AtomicU64::new(1);
 
 fn pack_id(tag: u16, object: bool, generation: u32, slot: u32) -> u64 {
     ((tag as u64) << 52)
@@ -178,6 +180,8 @@ pub struct Snapshot {
     pub(crate) objects: Vec<Option<ObjectInstance>>,
     pub(crate) tree: FrozenObjectTree,
     pub(crate) commit: u64,
+    /// The scene this snapshot belongs to (never reused).
+    pub(crate) scene_serial: u64,
 }
 
 impl Snapshot {
@@ -190,6 +194,11 @@ impl Snapshot {
     pub fn object(&self, id: ObjectId) -> Option<&ObjectInstance> {
         let slot = (id.0 & 0xffff_ffff).checked_sub(1)? as usize;
         self.objects.get(slot)?.as_ref().filter(|o| o.id == id)
+    }
+
+    /// Identifies the scene this snapshot came from, unique for the life of the process.
+    pub fn scene_serial(&self) -> u64 {
+        self.scene_serial
     }
 
     /// How many commits produced this snapshot (0 for the initial empty one).
@@ -206,6 +215,7 @@ impl Snapshot {
 #[derive(Debug)]
 pub struct Scene {
     tag: u16,
+    serial: u64,
     meshes: Slots<(MeshId, Arc<Mesh>)>,
     objects: Slots<ObjectRecord>,
     tree: ObjectTree,
@@ -223,13 +233,18 @@ impl Scene {
     /// An empty scene.
     pub fn new() -> Self {
         let tag = (NEXT_SCENE_TAG.fetch_add(1, Ordering::Relaxed) & 0xfff) as u16;
+        let serial = NEXT_SCENE_SERIAL.fetch_add(1, Ordering::Relaxed);
         Self {
             tag,
+            serial,
             meshes: Slots::default(),
             objects: Slots::default(),
             tree: ObjectTree::default(),
             commits: 0,
-            published: Arc::new(Snapshot::default()),
+            published: Arc::new(Snapshot {
+                scene_serial: serial,
+                ..Snapshot::default()
+            }),
         }
     }
 
@@ -420,6 +435,7 @@ impl Scene {
             objects,
             tree: self.tree.freeze(),
             commit: self.commits,
+            scene_serial: self.serial,
         });
         self.published.clone()
     }
