@@ -1,6 +1,6 @@
 //! The coherence cache: the paper's neutral zone, made exact for every kind of entity.
 //!
-//! Two things carry over from one pick to the next:
+//! Three things carry over from one pick to the next:
 //!
 //! * **Neutral zones of empty kinds.** When a search finds no entity of a kind in the region,
 //!   the cursor also measures its *clearance*: the distance `D` to the nearest entity of that
@@ -14,8 +14,17 @@
 //!   new position first; if it still meets the region, its distance bounds the tree search
 //!   from the root down, so the search visits only what could beat it.
 //!
-//! Both are exact: a skipped kind provably has nothing in the region, and a warm start is a
-//! genuine candidate that the search then tries to beat. Results equal fresh picks, always.
+//! * **A winner certificate** (topology priority). After a search, the gap `g` between the
+//!   winner's distance and the nearest *other* primitive of its kind is measured. While the
+//!   cursor moves less than `g / 2`, the winner stays strictly nearest (distances are
+//!   1-Lipschitz), so the pick re-evaluates the winner alone: one exact computation and no
+//!   tree search. A haptic stylus at 1 kHz or a hand holding still lives here.
+//!
+//! All three are exact: a skipped kind provably has nothing in the region, a warm start is a
+//! genuine candidate that the search then tries to beat, and a certified winner provably beats
+//! everything else. Results equal fresh picks, always. Measurements that do not pay for
+//! themselves (zones or certificates that expire after fewer than two picks, as among dense
+//! vertices) back off exponentially, so the cache costs little where it cannot help.
 //!
 //! The clearance is searched up to a cap that follows the cursor (a multiple of its recent step
 //! length, at least a few pick distances), so a fast sweep measures farther.
@@ -29,8 +38,8 @@ use glam::DVec3;
 use crate::error::Result;
 use crate::query::{
     Candidate, EntityKind, Hit, ObjectFrame, PickRequest, QueryFrame, QueryScratch, RegionShape,
-    best_of_kinds_from, candidate_objects, check_position, clearance, compare_hits, finish,
-    inside_objects, interior_hit, kind_passes,
+    best_of_kinds_from, candidate_objects, check_position, clearance, clearance_except,
+    compare_hits, finish, inside_objects, interior_hit, kind_passes,
 };
 use crate::scene::{ObjectId, Snapshot};
 
@@ -57,6 +66,16 @@ struct NeutralZone {
     commit: u64,
 }
 
+/// The winner found at `centre` is strictly nearer than every other primitive of its kind, by
+/// at least `2 × half_gap`.
+#[derive(Clone, Copy, Debug)]
+struct Certificate {
+    kind: EntityKind,
+    centre: DVec3,
+    half_gap: f64,
+    commit: u64,
+}
+
 /// The last winner, for the warm start.
 #[derive(Clone, Copy, Debug)]
 struct Winner {
@@ -80,6 +99,11 @@ pub(crate) struct Coherence {
     /// only add work.
     backoff: [u32; 3],
     backoff_len: [u32; 3],
+    /// The winner certificate (topology priority), its use count and back-off.
+    certificate: Option<Certificate>,
+    certificate_uses: u32,
+    certificate_backoff: u32,
+    certificate_backoff_len: u32,
     /// Bumped whenever the face zone changes; the inside set below is valid for one stamp.
     face_zone_stamp: u64,
     /// Objects containing the cursor, valid while the face zone that was current when they
@@ -219,6 +243,79 @@ impl Coherence {
         };
     }
 
+    /// Whether the winner certificate of `kind` still holds at `position`.
+    fn certified(&mut self, kind: EntityKind, snapshot: &Snapshot, position: DVec3) -> bool {
+        let Some(c) = &self.certificate else {
+            return false;
+        };
+        let holds = c.kind == kind
+            && c.commit == snapshot.commit_number()
+            && c.centre.distance(position) + 1e-12 * (c.centre.abs().max_element() + 1.0)
+                < c.half_gap;
+        if holds {
+            self.certificate_uses += 1;
+        } else {
+            self.drop_certificate();
+        }
+        holds
+    }
+
+    fn drop_certificate(&mut self) {
+        if self.certificate.take().is_some() {
+            if self.certificate_uses < 2 {
+                self.certificate_backoff_len = (self.certificate_backoff_len * 2).clamp(1, 64);
+                self.certificate_backoff = self.certificate_backoff_len;
+            } else {
+                self.certificate_backoff_len = 0;
+            }
+        }
+    }
+
+    /// After a search found `winner`: measures the gap to the nearest other primitive of its
+    /// kind. While the cursor moves less than half the gap, the winner stays strictly nearest
+    /// (distances are 1-Lipschitz), so only the winner itself needs re-evaluating.
+    fn certify(
+        &mut self,
+        kind: EntityKind,
+        winner: &Candidate,
+        snapshot: &Snapshot,
+        request: &PickRequest,
+        position: DVec3,
+        scratch: &mut QueryScratch,
+    ) {
+        self.certificate = None;
+        if self.certificate_backoff > 0 {
+            self.certificate_backoff -= 1;
+            return;
+        }
+        let h = request.pick_distance;
+        let step = self.step_estimate.unwrap_or(h * 0.25);
+        let d = winner.hit.distance;
+        let cap = d + (CAP_STEPS * step).min(2.0 * h).max(h * 1e-3);
+        let other = clearance_except(
+            snapshot,
+            request,
+            position,
+            kind,
+            cap,
+            Some((winner.slot, winner.primitive)),
+            scratch,
+        );
+        let gap = other - d - 1e-9 * other - 1e-12 * (position.abs().max_element() + 1.0);
+        self.certificate_uses = 0;
+        if gap > 0.0 {
+            self.certificate = Some(Certificate {
+                kind,
+                centre: position,
+                half_gap: gap * 0.5,
+                commit: snapshot.commit_number(),
+            });
+        } else {
+            self.certificate_backoff_len = (self.certificate_backoff_len * 2).clamp(1, 64);
+            self.certificate_backoff = self.certificate_backoff_len;
+        }
+    }
+
     /// The previous winner re-evaluated at this position, if it still meets the region.
     fn warm_start(
         &self,
@@ -277,10 +374,17 @@ impl Coherence {
                     skipped_any = true;
                     continue;
                 }
-                candidate_objects(snapshot, request, &frame, scratch);
                 let start = self.warm_start(snapshot, &frame, kind);
+                if let Some(start) = start.filter(|_| self.certified(kind, snapshot, position)) {
+                    // Every other primitive of this kind is provably farther: no search.
+                    skipped_any = true;
+                    found = Some(start);
+                    break;
+                }
+                candidate_objects(snapshot, request, &frame, scratch);
                 found = best_of_kinds_from(snapshot, request, &frame, &[kind], scratch, start);
-                if found.is_some() {
+                if let Some(winner) = found {
+                    self.certify(kind, &winner, snapshot, request, position, scratch);
                     break;
                 }
                 self.measure_zone(kind, snapshot, request, position, scratch);

@@ -792,6 +792,20 @@ pub(crate) fn clearance(
     cap: f64,
     scratch: &mut QueryScratch,
 ) -> f64 {
+    clearance_except(snapshot, request, position, kind, cap, None, scratch)
+}
+
+/// [`clearance`] ignoring one primitive `(object slot, primitive slot)`: the distance to the
+/// nearest *other* primitive of the kind, which certifies how long a winner stays nearest.
+pub(crate) fn clearance_except(
+    snapshot: &Snapshot,
+    request: &PickRequest,
+    position: DVec3,
+    kind: EntityKind,
+    cap: f64,
+    except: Option<(u32, u32)>,
+    scratch: &mut QueryScratch,
+) -> f64 {
     let ball = PickRequest {
         shape: RegionShape::Sphere,
         pick_distance: cap,
@@ -817,6 +831,9 @@ pub(crate) fn clearance(
             |lo, hi| object.distance_bound(lo, hi),
             |first, count, key| {
                 for i in first..first + count {
+                    if except == Some((slot, i as u32)) {
+                        continue;
+                    }
                     if let Some(hit) = object.primitive(&frame, kind, i, *key, false) {
                         if hit.distance < nearest {
                             nearest = hit.distance;
