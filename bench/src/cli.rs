@@ -16,6 +16,8 @@ pub struct Options {
     /// Queries per stream compared with the oracle (overrides the scenario's default; 0
     /// skips the check, e.g. when profiling).
     pub checks: Option<usize>,
+    /// Extra meshes (`--mesh FILE`, repeatable; OBJ, OFF, STL, PLY).
+    pub meshes: Vec<PathBuf>,
 }
 
 /// Options help text.
@@ -25,7 +27,8 @@ pub const OPTIONS_HELP: &str = "\
   --sizes LIST       comma-separated triangle counts, e.g. 10k,100k,1M,4M
   --queries N        queries per stream
   --checks N         queries per stream compared with the brute-force oracle
-                     (default: all at 10k, hundreds at 100k, dozens beyond; 0 = skip)";
+                     (default: all at 10k, hundreds at 100k, dozens beyond; 0 = skip)
+  --mesh FILE        (anchors) also run on this OBJ/OFF/STL/PLY mesh; repeatable";
 
 /// Parses `10k`, `1M`, `4m`, `250000`, `1.5M` as a count.
 pub fn parse_count(text: &str) -> Result<usize, String> {
@@ -70,6 +73,7 @@ pub fn parse(args: &[String]) -> Result<Options, String> {
                 }
                 options.sizes = Some(sizes);
             }
+            "--mesh" => options.meshes.push(PathBuf::from(value("--mesh")?)),
             "--queries" => options.queries = Some(parse_count(&value("--queries")?)?),
             "--checks" => {
                 let text = value("--checks")?;

@@ -97,6 +97,29 @@ impl MachineFacts {
     }
 }
 
+/// Memory latency: nanoseconds per dependent load of a walk over a random cyclic permutation
+/// (Sattolo's algorithm) of `bytes / 8` indices, `steps` loads.
+pub fn pointer_chase_ns(bytes: usize, steps: usize) -> f64 {
+    let n = (bytes / 8).max(2);
+    let mut next: Vec<usize> = (0..n).collect();
+    let mut rng = crate::rng::Rng::new(0x0063_6861_7365);
+    for i in (1..n).rev() {
+        let j = (rng.next_u64() % i as u64) as usize;
+        next.swap(i, j);
+    }
+    let mut k = 0usize;
+    for _ in 0..steps.min(n) / 4 {
+        k = next[k]; // warm the TLB and caches a little
+    }
+    let start = std::time::Instant::now();
+    for _ in 0..steps {
+        k = next[k];
+    }
+    let elapsed = start.elapsed();
+    std::hint::black_box(k);
+    elapsed.as_secs_f64() * 1e9 / steps.max(1) as f64
+}
+
 /// `YYYY-MM-DD HH:MM:SS` in UTC from the system clock.
 fn utc_now() -> String {
     let secs = SystemTime::now()

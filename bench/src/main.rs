@@ -9,9 +9,16 @@
 //! statistics ([`timing`]), oracle checks ([`verify`]), table and JSON output ([`report`]) and
 //! machine facts ([`machine`]).
 
+mod anchors;
+mod cad;
+#[cfg(pickcube_cgal)]
+mod cgal;
 mod cli;
 mod cursor;
+#[cfg(pickcube_embree)]
+mod embree;
 mod machine;
+mod meshio;
 mod report;
 mod rng;
 mod scaling;
@@ -53,9 +60,9 @@ const SCENARIOS: &[Scenario] = &[
     },
     Scenario {
         name: "anchors",
-        summary: "side-by-side runs against the perf_anchors.md systems (planned)",
-        run: None,
-        table: report::table,
+        summary: "side by side with Embree, CGAL, parry3d, naive and box scans (writes anchors.md/.svg beside --json)",
+        run: Some(anchors::run),
+        table: anchors::table,
     },
     Scenario {
         name: "snap",
