@@ -653,6 +653,7 @@ static int run_script(Viewer *v, const char *path, const char *screenshot) {
             printf("stats picks %llu cache_hits %llu exact %llu nodes %llu\n",
                    (unsigned long long)st.picks, (unsigned long long)st.cache_hits,
                    (unsigned long long)st.exact_computations, (unsigned long long)st.nodes_visited);
+            fflush(stdout);
         } else if (strcmp(cmd, "screenshot") == 0 && n == 1) {
             step(v);
             if (ds_screenshot(s.argv[1], v->camera.width, v->camera.height) != 0) {

@@ -1,0 +1,166 @@
+#!/usr/bin/env bash
+# Tests of the C/C++ examples in examples-c/, built the way a user builds them: against the
+# installed package (find_package(pickcube CONFIG) in build/prefix, made by scripts/install.sh).
+#
+#   minimal         runs, and its output matches tests/examples/minimal.expected
+#   openmesh_pick   the expected hits on the fixtures in OBJ, OFF, STL and PLY
+#                   (tests/examples/fixtures/*.queries -> *.expected)
+#   glfw_viewer     scripted runs under Xvfb (Mesa software OpenGL): the --print lines match
+#                   tests/examples/viewer/*.expected, and in the screenshots the highlight of the
+#                   expected pick (magenta vertex square, cyan edge, yellow face) is drawn at the
+#                   pixel where an independent projection of the picked point lands
+#   freecad_snap    scripted run under Xvfb: runs, writes its screenshot, prints one line per
+#                   event (the snapping checks join once the snapping C ABI is wired in)
+#
+# Usage: scripts/test-examples.sh [--no-build]   (--no-build: use the installed build/prefix)
+# Prints "N passed, M failed" last; exits non-zero when anything failed.
+set -uo pipefail
+
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+PREFIX=$ROOT/build/prefix
+BUILD=$ROOT/build/examples-test
+OUT=$BUILD/out
+TESTS=$ROOT/tests/examples
+CHECK="python3 $TESTS/png_check.py"
+XVFB=(xvfb-run -a -s "-screen 0 1280x800x24")
+
+if [ "${1:-}" != "--no-build" ]; then
+    (cd "$ROOT" && cargo build --release) || { echo "cargo build failed"; echo "0 passed, 1 failed"; exit 1; }
+    bash "$ROOT/scripts/install.sh" "$PREFIX" --no-build >/dev/null ||
+        { echo "install failed"; echo "0 passed, 1 failed"; exit 1; }
+fi
+if ! cmake -S "$ROOT/examples-c" -B "$BUILD" -DCMAKE_PREFIX_PATH="$PREFIX" >"$BUILD.configure.log" 2>&1 ||
+   ! cmake --build "$BUILD" -j2 >"$BUILD.build.log" 2>&1; then
+    cat "$BUILD.configure.log" "$BUILD.build.log" 2>/dev/null | tail -30
+    echo "0 passed, 1 failed"
+    exit 1
+fi
+if grep -q 'warning:' "$BUILD.build.log"; then
+    grep 'warning:' "$BUILD.build.log"
+    echo "0 passed, 1 failed (compiler warnings)"
+    exit 1
+fi
+mkdir -p "$OUT"
+command -v xvfb-run >/dev/null || { echo "xvfb-run missing (bash scripts/setup-debian.sh)"; echo "0 passed, 1 failed"; exit 1; }
+
+PASSED=0
+FAILED=0
+pass() { PASSED=$((PASSED + 1)); echo "ok   $1"; }
+fail() { FAILED=$((FAILED + 1)); echo "FAIL $1"; [ -n "${2:-}" ] && echo "$2" | sed 's/^/     /'; }
+
+# --- minimal -----------------------------------------------------------------------------
+if "$BUILD/minimal" >"$OUT/minimal.txt" 2>&1; then
+    d=$(diff <(grep -v '^stats' "$OUT/minimal.txt") "$TESTS/minimal.expected")
+    [ -z "$d" ] && pass "minimal: output" || fail "minimal: output" "$d"
+    grep -q '^stats      picks 9, ' "$OUT/minimal.txt" && pass "minimal: statistics line" ||
+        fail "minimal: statistics line" "$(grep '^stats' "$OUT/minimal.txt")"
+else
+    fail "minimal: exit status" "$(cat "$OUT/minimal.txt")"
+fi
+
+# --- openmesh_pick on the fixtures ---------------------------------------------------------
+if [ -x "$BUILD/openmesh_pick" ]; then
+    for spec in cube_quads.obj:0.1 hexagon_prism.off:0.05 pyramid.stl:0.05 two_quads.ply:0.05; do
+        f=${spec%%:*}
+        dist=${spec##*:}
+        if "$BUILD/openmesh_pick" --distance "$dist" "$TESTS/fixtures/$f" \
+            <"$TESTS/fixtures/$f.queries" >"$OUT/$f.txt" 2>"$OUT/$f.err"; then
+            d=$(diff "$OUT/$f.txt" "$TESTS/fixtures/$f.expected")
+            [ -z "$d" ] && pass "openmesh_pick: $f" || fail "openmesh_pick: $f" "$d"
+        else
+            fail "openmesh_pick: $f (exit status)" "$(cat "$OUT/$f.err")"
+        fi
+    done
+    # Queries on the command line give the same lines as on stdin.
+    line=$("$BUILD/openmesh_pick" --distance 0.1 "$TESTS/fixtures/cube_quads.obj" pick 1.05 1 1 2>/dev/null)
+    [ "$line" = "$(head -n 1 "$TESTS/fixtures/cube_quads.obj.expected")" ] &&
+        pass "openmesh_pick: command-line query" || fail "openmesh_pick: command-line query" "$line"
+    # A quad is one face: every point of the top quad reports face 1.
+    faces=$(grep -c -- '-> face 1 ' "$OUT/cube_quads.obj.txt")
+    [ "$faces" -ge 3 ] && pass "openmesh_pick: quad fan triangles are one face" ||
+        fail "openmesh_pick: quad fan triangles are one face" "$faces lines with face 1"
+    "$BUILD/openmesh_pick" "$TESTS/fixtures/missing.obj" pick 0 0 0 >/dev/null 2>&1 &&
+        fail "openmesh_pick: missing file is an error" || pass "openmesh_pick: missing file is an error"
+else
+    fail "openmesh_pick: not built (OpenMesh missing?)"
+fi
+
+# --- glfw_viewer -----------------------------------------------------------------------------
+CAMERA="-60,30,7,0,0,0.5,45"
+W=1024
+H=640
+proj() { $CHECK project "$CAMERA" $W $H "$@"; }
+
+run_viewer() { # name -> OUT/viewer_name.png, OUT/viewer_name.txt
+    "${XVFB[@]}" "$BUILD/glfw_viewer" --script "$TESTS/viewer/$1.script" \
+        --screenshot "$OUT/viewer_$1.png" --print --size ${W}x${H} >"$OUT/viewer_$1.txt" 2>"$OUT/viewer_$1.err"
+}
+
+if [ -x "$BUILD/glfw_viewer" ]; then
+    for t in vertex face edge filter motion stats; do
+        if run_viewer $t; then
+            if [ $t = stats ]; then
+                got=$(sed 's/ exact [0-9]*//; s/ nodes [0-9]*$//' "$OUT/viewer_$t.txt")
+            else
+                got=$(cat "$OUT/viewer_$t.txt")
+            fi
+            d=$(diff <(echo "$got") "$TESTS/viewer/$t.expected")
+            [ -z "$d" ] && pass "glfw_viewer $t: --print output" || fail "glfw_viewer $t: --print output" "$d"
+        else
+            fail "glfw_viewer $t: scripted run" "$(cat "$OUT/viewer_$t.err")"
+        fi
+    done
+    # Screenshots: the highlight sits where the picked point projects.
+    shot() { # label, check args...
+        local label=$1
+        shift
+        local msg
+        if msg=$($CHECK "$@" 2>&1); then pass "$label"; else fail "$label" "$msg"; fi
+    }
+    shot "glfw_viewer vertex: magenta square on corner (0.5, 0.5, 1)" \
+        marker "$OUT/viewer_vertex.png" FF00FF $(proj 0.5 0.5 1) 1.5 100
+    shot "glfw_viewer vertex: no edge or face highlight" absent "$OUT/viewer_vertex.png" 00FFFF
+    shot "glfw_viewer face: yellow top face under the click (512, 270)" \
+        pixel "$OUT/viewer_face.png" FFC800 512 270 2
+    shot "glfw_viewer face: yellow face centred near (0, 0, 1)" \
+        marker "$OUT/viewer_face.png" FFC800 $(proj 0 0 1) 6 500
+    shot "glfw_viewer edge: cyan edge through (0.5, 0, 1)" \
+        marker "$OUT/viewer_edge.png" 00FFFF $(proj 0.5 0 1) 3 40
+    shot "glfw_viewer edge: no vertex marker" absent "$OUT/viewer_edge.png" FF00FF
+    shot "glfw_viewer motion: magenta square on the raised pyramid apex" \
+        marker "$OUT/viewer_motion.png" FF00FF $(proj -2.2 0 1.2805) 1.5 100
+    hits=$(sed -n 's/.*cache_hits \([0-9]*\).*/\1/p' "$OUT/viewer_stats.txt")
+    [ "${hits:-0}" -gt 0 ] && pass "glfw_viewer stats: coherence cache hits ($hits)" ||
+        fail "glfw_viewer stats: coherence cache hits" "$(cat "$OUT/viewer_stats.txt")"
+else
+    fail "glfw_viewer: not built (GLFW or OpenGL missing?)"
+fi
+
+# --- freecad_snap --------------------------------------------------------------------------
+if [ -x "$BUILD/freecad_snap" ]; then
+    if "${XVFB[@]}" "$BUILD/freecad_snap" --script "$TESTS/snap/plumbing.script" \
+        --screenshot "$OUT/snap_plumbing.png" --print --size ${W}x${H} \
+        >"$OUT/snap_plumbing.txt" 2>"$OUT/snap_plumbing.err"; then
+        pass "freecad_snap: scripted run"
+        n=$(wc -l <"$OUT/snap_plumbing.txt")
+        [ "$n" -eq "$(grep -c '^\(mouse\|click\)' "$TESTS/snap/plumbing.script")" ] &&
+            pass "freecad_snap: one --print line per event" ||
+            fail "freecad_snap: one --print line per event" "$(cat "$OUT/snap_plumbing.txt")"
+        # The script ends with the lock off: the toolbar buttons are drawn grey.
+        shot "freecad_snap: screenshot shows the toolbar with the lock off" \
+            pixel "$OUT/snap_plumbing.png" 404040 20 15 10
+        shot "freecad_snap: no snap marker with the lock off" absent "$OUT/snap_plumbing.png" FF6A00
+    else
+        fail "freecad_snap: scripted run" "$(cat "$OUT/snap_plumbing.err")"
+    fi
+    if "$BUILD/freecad_snap" "$TESTS/fixtures/missing.obj" --script /dev/null >/dev/null 2>&1; then
+        fail "freecad_snap: missing mesh file is an error"
+    else
+        pass "freecad_snap: missing mesh file is an error"
+    fi
+else
+    fail "freecad_snap: not built"
+fi
+
+echo "$PASSED passed, $FAILED failed"
+[ "$FAILED" -eq 0 ]
