@@ -52,6 +52,11 @@ pub mod query;
 pub mod scene;
 pub mod snap;
 
+/// The README's examples, compiled and run as doctests so they stay true.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+mod readme {}
+
 pub use cursor::{Cursor, CursorOptions, CursorStats};
 pub use error::{Error, ErrorKind, Result};
 pub use mesh::{Closedness, Mesh, MeshDesc, Polylines, Positions};

@@ -45,28 +45,9 @@ impl Topology {
             .collect();
 
         // Undirected welded edges of every triangle with three distinct welded corners, sorted
-        // so that the triangles sharing an edge are adjacent in the list.
-        let mut half_edges: Vec<(u64, u32)> = Vec::new();
-        half_edges
-            .try_reserve_exact(triangles.len() * 3)
-            .map_err(|_| Error::new(ErrorKind::OutOfMemory, "add_mesh: edge table"))?;
-        for (t, tri) in triangles.iter().enumerate() {
-            let w = [
-                weld[tri[0] as usize],
-                weld[tri[1] as usize],
-                weld[tri[2] as usize],
-            ];
-            if w[0] == w[1] || w[1] == w[2] || w[2] == w[0] {
-                continue;
-            }
-            for k in 0..3 {
-                let (a, b) = (w[k], w[(k + 1) % 3]);
-                let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
-                half_edges.push((key, t as u32));
-            }
-        }
-        half_edges.sort_unstable();
-
+        // so that the triangles sharing an edge are adjacent in the list. A counting sort by
+        // the smaller end followed by tiny per-vertex sorts is linear in practice.
+        let half_edges = sorted_half_edges(triangles, &weld, positions.len())?;
         let auto_closed = !half_edges.is_empty() && {
             let mut closed = true;
             let mut i = 0;
@@ -180,6 +161,57 @@ impl Topology {
     }
 }
 
+fn sorted_half_edges(
+    triangles: &[[u32; 3]],
+    weld: &[u32],
+    vertex_count: usize,
+) -> Result<Vec<(u64, u32)>> {
+    let distinct = |w: &[u32; 3]| w[0] != w[1] && w[1] != w[2] && w[2] != w[0];
+    let welded = |t: &[u32; 3]| {
+        [
+            weld[t[0] as usize],
+            weld[t[1] as usize],
+            weld[t[2] as usize],
+        ]
+    };
+    let mut start = vec![0u32; vertex_count + 1];
+    for t in triangles {
+        let w = welded(t);
+        if distinct(&w) {
+            for k in 0..3 {
+                start[w[k].min(w[(k + 1) % 3]) as usize + 1] += 1;
+            }
+        }
+    }
+    for v in 0..vertex_count {
+        start[v + 1] += start[v];
+    }
+    let total = start[vertex_count] as usize;
+    let mut half_edges: Vec<(u64, u32)> = Vec::new();
+    half_edges
+        .try_reserve_exact(total)
+        .map_err(|_| Error::new(ErrorKind::OutOfMemory, "add_mesh: edge table"))?;
+    half_edges.resize(total, (0, 0));
+    let mut cursor = start.clone();
+    for (t, tri) in triangles.iter().enumerate() {
+        let w = welded(tri);
+        if !distinct(&w) {
+            continue;
+        }
+        for k in 0..3 {
+            let (a, b) = (w[k], w[(k + 1) % 3]);
+            let lo = a.min(b);
+            half_edges[cursor[lo as usize] as usize] =
+                (((lo as u64) << 32) | a.max(b) as u64, t as u32);
+            cursor[lo as usize] += 1;
+        }
+    }
+    for v in 0..vertex_count {
+        half_edges[start[v] as usize..start[v + 1] as usize].sort_unstable();
+    }
+    Ok(half_edges)
+}
+
 fn group_end(sorted: &[(u64, u32)], start: usize) -> usize {
     let key = sorted[start].0;
     let mut j = start + 1;
@@ -192,21 +224,26 @@ fn group_end(sorted: &[(u64, u32)], start: usize) -> usize {
 /// Maps every position index to the smallest index with bit-identical coordinates, so that
 /// meshes with split vertices (STL, per-face normals) still have connected topology.
 fn weld_identical_positions(positions: &[Vec3]) -> Vec<u32> {
-    let key = |p: &Vec3| {
-        // +0.0 and -0.0 weld together.
-        let canon = |x: f32| if x == 0.0 { 0u32 } else { x.to_bits() };
-        ((canon(p.x) as u128) << 64) | ((canon(p.y) as u128) << 32) | canon(p.z) as u128
-    };
-    let mut order: Vec<u32> = (0..positions.len() as u32).collect();
-    order.sort_unstable_by_key(|&i| (key(&positions[i as usize]), i));
+    // +0.0 and -0.0 weld together.
+    let canon = |x: f32| if x == 0.0 { 0u32 } else { x.to_bits() };
+    let mut keyed: Vec<(u128, u32)> = positions
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let key =
+                ((canon(p.x) as u128) << 64) | ((canon(p.y) as u128) << 32) | canon(p.z) as u128;
+            (key, i as u32)
+        })
+        .collect();
+    keyed.sort_unstable();
     let mut weld = vec![0u32; positions.len()];
     let mut i = 0;
-    while i < order.len() {
-        let k = key(&positions[order[i] as usize]);
-        let canonical = order[i];
+    while i < keyed.len() {
+        // Sorted by (key, index): the first of a run is the smallest index.
+        let (key, canonical) = keyed[i];
         let mut j = i;
-        while j < order.len() && key(&positions[order[j] as usize]) == k {
-            weld[order[j] as usize] = canonical;
+        while j < keyed.len() && keyed[j].0 == key {
+            weld[keyed[j].1 as usize] = canonical;
             j += 1;
         }
         i = j;
@@ -321,15 +358,15 @@ fn feature_segments(
     while i < half_edges.len() {
         let j = group_end(half_edges, i);
         let key = half_edges[i].0;
-        let live: Vec<u32> = half_edges[i..j]
+        let mut live = half_edges[i..j]
             .iter()
             .map(|e| e.1)
-            .filter(|&t| !degenerate[t as usize])
-            .collect();
-        let feature = match live.len() {
-            0 => false,
-            2 => {
-                let (t0, t1) = (live[0] as usize, live[1] as usize);
+            .filter(|&t| !degenerate[t as usize]);
+        let (first, second, more) = (live.next(), live.next(), live.next().is_some());
+        let feature = match (first, second, more) {
+            (None, _, _) => false,
+            (Some(t0), Some(t1), false) => {
+                let (t0, t1) = (t0 as usize, t1 as usize);
                 (explicit_faces && faces[t0] != faces[t1])
                     || normals[t0].dot(normals[t1]) < cos_feature
             }
