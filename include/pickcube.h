@@ -254,6 +254,190 @@ typedef struct PickcubeCursor PickcubeCursor;
 #define PICKCUBE_STRUCT_HIT 8
 
 /**
+ * Struct id: `PickcubeSnapDesc`.
+ */
+#define PICKCUBE_STRUCT_SNAP_DESC 9
+
+/**
+ * Struct id: `PickcubeSnap`.
+ */
+#define PICKCUBE_STRUCT_SNAP 10
+
+/**
+ * Struct id: `PickcubeSnapCandidate`.
+ */
+#define PICKCUBE_STRUCT_SNAP_CANDIDATE 11
+
+/**
+ * Struct id: `PickcubeEdgeCircle`.
+ */
+#define PICKCUBE_STRUCT_EDGE_CIRCLE 12
+
+/**
+ * Snap mode: none. `PickcubeSnap::mode` when nothing snapped; as `PickcubeSnapDesc::modes`
+ * it snaps nothing.
+ */
+#define PICKCUBE_SNAP_NONE 0
+
+/**
+ * Snap mode flag: vertices (edge end points, corners, isolated point-cloud points). Hit: the
+ * vertex.
+ */
+#define PICKCUBE_SNAP_ENDPOINT 1
+
+/**
+ * Snap mode flag: midpoints of edges (by arc length, or on the recognised arc; `index`
+ * `PICKCUBE_NO_INDEX`) and of segment `index` of a general polyline. Hit: the edge.
+ */
+#define PICKCUBE_SNAP_MIDPOINT 2
+
+/**
+ * Snap mode flag: centres of circular edges and arcs (hit: the edge; guide: the circle) and
+ * centroids of planar faces (hit: the face).
+ */
+#define PICKCUBE_SNAP_CENTER 4
+
+/**
+ * Snap mode flag: points at 0, 30, 45, 60, 90, ... 330 degrees on a circular edge (`index`:
+ * the angle in degrees, from the working plane's u axis). Hit: the edge; guide: the circle.
+ */
+#define PICKCUBE_SNAP_ANGLE 8
+
+/**
+ * Snap mode flag: where two edges meet (`index` 0: in 3D; 1: apparent, their projections
+ * onto the working plane cross, the point lies on the plane) or an edge pierces a face of
+ * another object (`index` 2). Hits: both entities.
+ */
+#define PICKCUBE_SNAP_INTERSECTION 16
+
+/**
+ * Snap mode flag: the foot of the perpendicular from the reference point onto an edge or
+ * face. Hit: the entity; guide: the line from the reference point to the foot. Needs
+ * `has_reference`.
+ */
+#define PICKCUBE_SNAP_PERPENDICULAR 32
+
+/**
+ * Snap mode flag: points on the line extending a straight edge hovered now or recently
+ * (the last 8 hovered by this cursor) beyond its first (`index` 0) or last (`index` 1)
+ * point. Hit: the edge; guide: the line from that end to the point.
+ */
+#define PICKCUBE_SNAP_EXTENSION 64
+
+/**
+ * Snap mode flag: points on the line through the reference point parallel to a straight
+ * edge hovered now or recently. Hit: the edge; guide: the line from the reference point.
+ * Needs `has_reference`.
+ */
+#define PICKCUBE_SNAP_PARALLEL 128
+
+/**
+ * Snap mode flag ("near", passive): the nearest point of an edge. Hit: the edge. Never wins
+ * over a precise mode.
+ */
+#define PICKCUBE_SNAP_NEAR_EDGE 256
+
+/**
+ * Snap mode flag ("near", passive): the nearest point of a face. Hit: the face. Never wins
+ * over a precise mode.
+ */
+#define PICKCUBE_SNAP_NEAR_FACE 512
+
+/**
+ * Snap mode flag: the nearest node of the working plane's grid. No hit. Needs
+ * `has_working_plane` and a non-zero grid spacing.
+ */
+#define PICKCUBE_SNAP_GRID 1024
+
+/**
+ * Snap mode flag: points supplied per object with `pickcube_cursor_set_special_points()`
+ * (`index`: position in the object's list). Hit: the object, as a vertex hit with element
+ * `PICKCUBE_NO_INDEX`.
+ */
+#define PICKCUBE_SNAP_SPECIAL 2048
+
+/**
+ * Snap constraint flag: points on the axis lines through the reference point (`index` 0,
+ * 1, 2: working-plane u, v, normal; world x, y, z without a plane). No hit; guide: the line
+ * from the reference point. Needs `has_reference`.
+ */
+#define PICKCUBE_SNAP_ORTHO 4096
+
+/**
+ * Snap constraint flag: points on lines through the reference point in the working plane
+ * (the world xy plane without one) at `index * polar_step_degrees` degrees. No hit; guide
+ * as for ortho. Needs `has_reference`.
+ */
+#define PICKCUBE_SNAP_POLAR 8192
+
+/**
+ * Snap mode flags: every mode (the default of `PickcubeSnapDesc::modes`).
+ */
+#define PICKCUBE_SNAP_ALL 16383
+
+/**
+ * Number of snap modes: the length of `PickcubeSnapDesc::priority`.
+ */
+#define PICKCUBE_SNAP_MODE_COUNT 14
+
+/**
+ * Tolerance unit: world units (default).
+ */
+#define PICKCUBE_TOLERANCE_WORLD 0
+
+/**
+ * Tolerance unit: screen pixels, converted to world units at the cursor's depth with the
+ * camera of the snap description (`has_camera` must be 1).
+ */
+#define PICKCUBE_TOLERANCE_PIXELS 1
+
+/**
+ * Snap guide: nothing to draw.
+ */
+#define PICKCUBE_SNAP_GUIDE_NONE 0
+
+/**
+ * Snap guide: a (dotted) line segment `guide_from` to `guide_to`.
+ */
+#define PICKCUBE_SNAP_GUIDE_LINE 1
+
+/**
+ * Snap guide: a circle `guide_centre`, `guide_normal` (unit), `guide_radius`.
+ */
+#define PICKCUBE_SNAP_GUIDE_CIRCLE 2
+
+/**
+ * Snap rule: the winner was the only candidate.
+ */
+#define PICKCUBE_SNAP_RULE_ONLY_CANDIDATE 0
+
+/**
+ * Snap rule: a precise snap beat a "near" snap (`_NEAR_EDGE`, `_NEAR_FACE`).
+ */
+#define PICKCUBE_SNAP_RULE_PRECISE_OVER_NEAR 1
+
+/**
+ * Snap rule: the priority order decided.
+ */
+#define PICKCUBE_SNAP_RULE_PRIORITY 2
+
+/**
+ * Snap rule: same mode priority, the nearer one won.
+ */
+#define PICKCUBE_SNAP_RULE_DISTANCE 3
+
+/**
+ * Snap rule: same mode priority, the previous winner kept its place through hysteresis
+ * although the other was nearer.
+ */
+#define PICKCUBE_SNAP_RULE_HYSTERESIS 4
+
+/**
+ * Snap rule: same mode and distance; ids, index and coordinates decided.
+ */
+#define PICKCUBE_SNAP_RULE_TIE_BREAK 5
+
+/**
  * Result of every fallible function: `PICKCUBE_OK` (0) or one of the `PICKCUBE_ERROR_*`
  * codes. Values are stable and never reused. On failure `pickcube_last_error_message()`
  * tells which argument, index and value were wrong.
@@ -417,9 +601,13 @@ typedef struct PickcubeQuatd {
  * Describes a cursor's pick settings for `pickcube_cursor_create()` and
  * `pickcube_cursor_set_desc()`. Initialise with `pickcube_cursor_desc_default()`.
  *
+ * Versions: 64 bytes (fields up to `reserved`; the cursor options then take their
+ * defaults: coherence on, stickiness off) and 80 bytes (this header). Both sizes are
+ * accepted.
+ *
  * Layout (field index: offset): 0 `struct_size`: 0, 1 `shape`: 4, 2 `pick_distance`: 8,
  * 3 `orientation`: 16, 4 `filter`: 48, 5 `priority`: 52, 6 `object_mask`: 56,
- * 7 `reserved`: 60; size 64.
+ * 7 `reserved`: 60, 8 `coherence`: 64, 9 `reserved2`: 68, 10 `stickiness`: 72; size 80.
  */
 typedef struct PickcubeCursorDesc {
   /**
@@ -457,6 +645,35 @@ typedef struct PickcubeCursorDesc {
    * Must be 0 (room for a future field).
    */
   uint32_t reserved;
+  /**
+   * Coherence cache: 1 (default) reuses what the previous pick found near the cursor, 0
+   * computes every pick from scratch. Results are identical either way (the cache is an
+   * acceleration, never an approximation); only the cost differs. Other values are
+   * rejected.
+   */
+  uint32_t coherence;
+  /**
+   * Must be 0 (padding made explicit, room for a future field).
+   */
+  uint32_t reserved2;
+  /**
+   * Hysteresis ("stickiness") factor `k` of the point and ray picks: 0 (default) turns it
+   * off; otherwise a finite `k >= 1`. NaN, infinities, negative values and values in
+   * (0, 1) are rejected.
+   *
+   * The rule, exactly: let `P` be the hit this cursor returned last and `W` the winner of
+   * the new pick. If `W` is `P`'s entity, or `W`'s kind has higher priority than `P`'s
+   * (vertex > edge > face > interior), `W` is returned. Otherwise, if `P`'s entity (same
+   * object, kind and element, not an interior hit) is still within distance
+   * `k * pick_distance` of the cursor and still passes the filter and mask, `P`'s entity
+   * is returned, recomputed at the new position (nearest point, distance). Otherwise `W`
+   * is returned (possibly none).
+   *
+   * "Last hit" is cleared by `pickcube_cursor_reset()`, `pickcube_cursor_set_desc()` and
+   * a pick of a different scene. `pickcube_cursor_pick_all()` ignores stickiness and
+   * does not change the last hit.
+   */
+  double stickiness;
 } PickcubeCursorDesc;
 
 /**
@@ -467,7 +684,9 @@ typedef struct PickcubeCursorDesc {
  */
 typedef struct PickcubeCursorStats {
   /**
-   * Pick calls that succeeded (point, ray and pick-all).
+   * Pick and snap calls on this cursor (point, ray and pick-all picks; snaps, ray snaps
+   * and candidate lists). A call rejected for a NULL or invalid pointer, handle or
+   * description is not counted.
    */
   uint64_t picks;
   /**
@@ -585,6 +804,312 @@ typedef struct PickcubeRay {
    */
   double max_distance;
 } PickcubeRay;
+
+/**
+ * Describes a snap for `pickcube_cursor_snap()`, `pickcube_cursor_snap_ray()` and
+ * `pickcube_cursor_snap_candidates()`: which modes, which wins, the tolerance, the camera,
+ * the reference point and the working plane. Initialise with `pickcube_snap_desc_default()`
+ * and set the fields you need. Read during the call only.
+ *
+ * Ranking (first rule that differs decides; `PickcubeSnap::rule` says which):
+ * 1. a precise snap beats a "near" one (`_NEAR_EDGE`, `_NEAR_FACE`) whatever the order;
+ * 2. the `priority` order;
+ * 3. the distance from the cursor (with hysteresis, the previous winner's distance counts
+ *    `hysteresis * tolerance` less, and it stays eligible up to `(1 + hysteresis) *
+ *    tolerance`);
+ * 4. ids, index and coordinates, so the order is total.
+ *
+ * Layout (field index: offset): 0 `struct_size`: 0, 1 `modes`: 4, 2 `priority`: 8,
+ * 3 `tolerance`: 64, 4 `tolerance_unit`: 72, 5 `has_camera`: 76, 6 `view_projection`: 80,
+ * 7 `viewport`: 208, 8 `has_reference`: 224, 9 `has_working_plane`: 228, 10 `reference`: 232,
+ * 11 `plane_origin`: 256, 12 `plane_normal`: 280, 13 `plane_u_axis`: 304,
+ * 14 `grid_spacing`: 328, 15 `polar_step_degrees`: 344, 16 `hysteresis`: 352,
+ * 17 `apparent_intersections`: 360, 18 `object_mask`: 364; size 368.
+ */
+typedef struct PickcubeSnapDesc {
+  /**
+   * `sizeof(PickcubeSnapDesc)` of the header the caller was compiled with (set by
+   * `pickcube_snap_desc_default()`). The struct only ever grows at the end.
+   */
+  uint32_t struct_size;
+  /**
+   * `PICKCUBE_SNAP_*` flags: the enabled modes. Default `PICKCUBE_SNAP_ALL`. Unknown bits
+   * are rejected.
+   */
+  uint32_t modes;
+  /**
+   * Priority order, first wins: single `PICKCUBE_SNAP_*` flags, each at most once; 0
+   * entries are skipped. Modes not listed follow the listed ones in the default order.
+   * All zeros (the default) is the CAD default order: endpoint, special, center, midpoint,
+   * angle, intersection, perpendicular, extension, parallel, ortho, polar, near edge,
+   * near face, grid. An entry that is not a single mode flag, or a mode listed twice, is
+   * rejected.
+   */
+  uint32_t priority[PICKCUBE_SNAP_MODE_COUNT];
+  /**
+   * Snap radius around the cursor, in `tolerance_unit`: finite and `>= 0`. Every
+   * candidate lies within it (world distance from the cursor to the snapped point).
+   * Default 0.01.
+   */
+  double tolerance;
+  /**
+   * `PICKCUBE_TOLERANCE_WORLD` (default) or `PICKCUBE_TOLERANCE_PIXELS` (needs
+   * `has_camera` = 1).
+   */
+  uint32_t tolerance_unit;
+  /**
+   * 1: `view_projection` and `viewport` are given (needed for pixel tolerances); 0
+   * (default): ignored.
+   */
+  uint32_t has_camera;
+  /**
+   * World to clip space (projection * view) as 16 doubles in **column-major** order
+   * (`m[4 * column + row]`, as `PickcubeTransform`), OpenGL or D3D depth convention:
+   * finite and invertible. A cursor behind the camera (clip w <= 0) fails the snap.
+   */
+  double view_projection[16];
+  /**
+   * Viewport width and height in pixels: finite and `> 0`.
+   */
+  double viewport[2];
+  /**
+   * 1: `reference` is given (the last point of the command, FreeCAD's "last point");
+   * 0 (default): perpendicular, parallel, ortho and polar produce nothing.
+   */
+  uint32_t has_reference;
+  /**
+   * 1: the working plane (`plane_origin`, `plane_normal`, `plane_u_axis`, `grid_spacing`)
+   * is given; 0 (default): no grid snaps and no apparent intersections, angle and polar
+   * directions are measured in the world xy plane from +x.
+   */
+  uint32_t has_working_plane;
+  /**
+   * The reference point, world space; finite, |coordinates| <= 1e15.
+   */
+  struct PickcubeVec3d reference;
+  /**
+   * A point of the working plane, also a grid node.
+   */
+  struct PickcubeVec3d plane_origin;
+  /**
+   * Working plane normal: finite, non-zero, any length.
+   */
+  struct PickcubeVec3d plane_normal;
+  /**
+   * In-plane u direction (any length; its component along the normal is removed): finite,
+   * not parallel to the normal. The 0 degree direction of angle and polar snaps.
+   */
+  struct PickcubeVec3d plane_u_axis;
+  /**
+   * Grid spacing along u and v in world units: finite and `>= 0`; 0 disables the grid.
+   */
+  double grid_spacing[2];
+  /**
+   * Angle step of polar lines in degrees, in (0, 180]. Default 45.
+   */
+  double polar_step_degrees;
+  /**
+   * Hysteresis as a fraction of the tolerance, in [0, 1]; 0 (default) disables it. See
+   * the ranking above.
+   */
+  double hysteresis;
+  /**
+   * 1 (default): report apparent intersections in the working plane; 0: only 3D ones.
+   */
+  uint32_t apparent_intersections;
+  /**
+   * Objects are considered when `object_mask & object's mask != 0`. Default `0xFFFFFFFF`.
+   */
+  uint32_t object_mask;
+} PickcubeSnapDesc;
+
+/**
+ * The result of `pickcube_cursor_snap()` and `pickcube_cursor_snap_ray()`. All positions
+ * are world space. No snap: `mode == PICKCUBE_SNAP_NONE` and every other field zero.
+ *
+ * Layout (field index: offset): 0 `mode`: 0, 1 `index`: 4, 2 `point`: 8, 3 `distance`: 32,
+ * 4 `rule`: 40, 5 `hit_count`: 44, 6 `hits`: 48, 7 `guide_kind`: 256,
+ * 8 `candidate_count`: 260, 9 `guide_from`: 264, 10 `guide_to`: 288, 11 `guide_centre`: 312,
+ * 12 `guide_normal`: 336, 13 `guide_radius`: 360, 14 `cursor`: 368, 15 `tolerance`: 392;
+ * size 400.
+ */
+typedef struct PickcubeSnap {
+  /**
+   * The winning mode: one `PICKCUBE_SNAP_*` flag, or `PICKCUBE_SNAP_NONE`.
+   */
+  uint32_t mode;
+  /**
+   * Mode-specific index (see each `PICKCUBE_SNAP_*` flag); otherwise `PICKCUBE_NO_INDEX`.
+   */
+  uint32_t index;
+  /**
+   * The snapped point.
+   */
+  struct PickcubeVec3d point;
+  /**
+   * Distance from the cursor to `point`, world units.
+   */
+  double distance;
+  /**
+   * `PICKCUBE_SNAP_RULE_*`: the rule that put the winner ahead of the runner-up.
+   */
+  uint32_t rule;
+  /**
+   * Number of valid entries in `hits` (0, 1 or 2).
+   */
+  uint32_t hit_count;
+  /**
+   * The entities involved, first `hit_count` valid (the rest zero). Each hit's `point` is
+   * the entity's point nearest to the snapped point; `distance` is from the cursor to it.
+   */
+  struct PickcubeHit hits[2];
+  /**
+   * `PICKCUBE_SNAP_GUIDE_NONE`, `_LINE` or `_CIRCLE`: what a UI draws with the marker.
+   */
+  uint32_t guide_kind;
+  /**
+   * How many candidates there were (as `pickcube_cursor_snap_candidates()` would list).
+   */
+  uint32_t candidate_count;
+  /**
+   * Line guide: start. Otherwise zero.
+   */
+  struct PickcubeVec3d guide_from;
+  /**
+   * Line guide: end. Otherwise zero.
+   */
+  struct PickcubeVec3d guide_to;
+  /**
+   * Circle guide: centre. Otherwise zero.
+   */
+  struct PickcubeVec3d guide_centre;
+  /**
+   * Circle guide: unit normal. Otherwise zero.
+   */
+  struct PickcubeVec3d guide_normal;
+  /**
+   * Circle guide: radius. Otherwise zero.
+   */
+  double guide_radius;
+  /**
+   * The cursor position the snap was computed for (for a ray: where the ray placed it).
+   */
+  struct PickcubeVec3d cursor;
+  /**
+   * The tolerance used, in world units (a pixel tolerance converted at the cursor).
+   */
+  double tolerance;
+} PickcubeSnap;
+
+/**
+ * One candidate, written by `pickcube_cursor_snap_candidates()`. Fields as in
+ * `PickcubeSnap`; `rule` is, for the winner, the rule that put it ahead of the runner-up,
+ * and for every other candidate, the rule by which the winner beat it.
+ *
+ * Layout (field index: offset): 0 `mode`: 0, 1 `index`: 4, 2 `point`: 8, 3 `distance`: 32,
+ * 4 `rule`: 40, 5 `hit_count`: 44, 6 `hits`: 48, 7 `guide_kind`: 256, 8 `winner`: 260,
+ * 9 `sticky`: 264, 10 `reserved`: 268, 11 `guide_from`: 272, 12 `guide_to`: 296,
+ * 13 `guide_centre`: 320, 14 `guide_normal`: 344, 15 `guide_radius`: 368; size 376.
+ */
+typedef struct PickcubeSnapCandidate {
+  /**
+   * The mode that produced it: one `PICKCUBE_SNAP_*` flag.
+   */
+  uint32_t mode;
+  /**
+   * Mode-specific index; otherwise `PICKCUBE_NO_INDEX`.
+   */
+  uint32_t index;
+  /**
+   * The snapped point.
+   */
+  struct PickcubeVec3d point;
+  /**
+   * Distance from the cursor to `point`, world units.
+   */
+  double distance;
+  /**
+   * `PICKCUBE_SNAP_RULE_*` (see above).
+   */
+  uint32_t rule;
+  /**
+   * Number of valid entries in `hits` (0, 1 or 2).
+   */
+  uint32_t hit_count;
+  /**
+   * The entities involved, first `hit_count` valid (the rest zero).
+   */
+  struct PickcubeHit hits[2];
+  /**
+   * `PICKCUBE_SNAP_GUIDE_*`.
+   */
+  uint32_t guide_kind;
+  /**
+   * 1 for the winner (always the first candidate), else 0.
+   */
+  uint32_t winner;
+  /**
+   * 1 when this candidate is the previous snap's winner (hysteresis applies to it).
+   */
+  uint32_t sticky;
+  /**
+   * Always 0.
+   */
+  uint32_t reserved;
+  /**
+   * Line guide: start. Otherwise zero.
+   */
+  struct PickcubeVec3d guide_from;
+  /**
+   * Line guide: end. Otherwise zero.
+   */
+  struct PickcubeVec3d guide_to;
+  /**
+   * Circle guide: centre. Otherwise zero.
+   */
+  struct PickcubeVec3d guide_centre;
+  /**
+   * Circle guide: unit normal. Otherwise zero.
+   */
+  struct PickcubeVec3d guide_normal;
+  /**
+   * Circle guide: radius. Otherwise zero.
+   */
+  double guide_radius;
+} PickcubeSnapCandidate;
+
+/**
+ * Exact circle data for one edge of a mesh (from a B-rep), for
+ * `pickcube_cursor_set_edge_circles()`: that edge is a circle or arc with this centre,
+ * normal and radius, and skips the circle fit.
+ *
+ * Layout (field index: offset): 0 `edge`: 0, 1 `reserved`: 4, 2 `centre`: 8, 3 `normal`:
+ * 32, 4 `radius`: 56; size 64.
+ */
+typedef struct PickcubeEdgeCircle {
+  /**
+   * Edge (polyline) index in the mesh, as in `PickcubeHit::element` of its edge hits. An
+   * index the mesh does not have is never met (no error).
+   */
+  uint32_t edge;
+  /**
+   * Must be 0.
+   */
+  uint32_t reserved;
+  /**
+   * Centre, in the mesh's input coordinates (as passed to `pickcube_scene_add_mesh()`):
+   * finite.
+   */
+  struct PickcubeVec3d centre;
+  /**
+   * Normal of the circle's plane: finite and non-zero, any length.
+   */
+  struct PickcubeVec3d normal;
+  /**
+   * Radius: finite and `> 0`.
+   */
+  double radius;
+} PickcubeEdgeCircle;
 
 /**
  * Success.
@@ -874,7 +1399,7 @@ PickcubeStatus pickcube_scene_remove_object(PickcubeScene *scene, PickcubeObject
 /**
  * Cursor settings with every field at its default: `struct_size` set, cube shape, pick
  * distance 0.01, identity orientation, every entity kind, topology priority, object mask
- * 0xFFFFFFFF. Does not allocate.
+ * 0xFFFFFFFF, coherence cache on, stickiness off. Does not allocate.
  */
 struct PickcubeCursorDesc pickcube_cursor_desc_default(void);
 
@@ -882,11 +1407,13 @@ struct PickcubeCursorDesc pickcube_cursor_desc_default(void);
  * Creates a cursor with the given settings and writes it to `*out`.
  *
  * Allocates. The cursor is owned by the caller until `pickcube_cursor_release()`; it is not
- * tied to a scene (pass the scene to each pick).
+ * tied to a scene (pass the scene to each pick). It owns its coherence cache, statistics
+ * and snapping state (feature caches, special points, exact circles, hover history).
  *
  * Returns `PICKCUBE_OK`, or (`*out` not written) `PICKCUBE_ERROR_NULL_ARGUMENT` (`desc` or
  * `out`), `PICKCUBE_ERROR_INVALID_ARGUMENT` (negative, NaN or infinite pick distance, zero or
- * non-finite orientation, unknown shape, priority or filter bits, non-zero `reserved`,
+ * non-finite orientation, unknown shape, priority or filter bits, non-zero `reserved` or
+ * `reserved2`, `coherence` not 0 or 1, `stickiness` not 0 and not a finite value >= 1,
  * `struct_size` 0 or unknown and smaller), `PICKCUBE_ERROR_UNSUPPORTED` (`struct_size`
  * larger than this library knows).
  *
@@ -897,6 +1424,10 @@ PickcubeStatus pickcube_cursor_create(const struct PickcubeCursorDesc *desc, Pic
 
 /**
  * Replaces a cursor's settings; on failure the old settings stay. Does not allocate.
+ *
+ * Clears the sticky hit (the stickiness rule starts afresh). Changing `coherence` or
+ * `stickiness` also drops the coherence cache (results are the same; the next pick is a
+ * fresh one). Statistics and snapping state are kept.
  *
  * Returns `PICKCUBE_OK`, the statuses of `pickcube_cursor_create()` for `desc`,
  * `PICKCUBE_ERROR_INVALID_HANDLE` (not a live cursor) or `PICKCUBE_ERROR_BUSY`.
@@ -920,7 +1451,11 @@ PickcubeStatus pickcube_cursor_set_desc(PickcubeCursor *cursor,
 void pickcube_cursor_release(PickcubeCursor *cursor);
 
 /**
- * Clears a cursor's statistics and cached state (keeps its settings). Does not allocate.
+ * Clears a cursor's statistics and cached state: the counters of `pickcube_cursor_stats()`,
+ * the coherence cache, the sticky hit of the stickiness rule, and the snapping state (feature
+ * caches, hover history of extension and parallel snaps, previous snap winner of the
+ * hysteresis). Keeps the settings, the special points and the exact circles. The next pick
+ * is computed from scratch. Does not allocate.
  *
  * Returns `PICKCUBE_OK`, `PICKCUBE_ERROR_NULL_ARGUMENT`, `PICKCUBE_ERROR_INVALID_HANDLE` or
  * `PICKCUBE_ERROR_BUSY`.
@@ -1018,6 +1553,163 @@ PickcubeStatus pickcube_cursor_pick_all(PickcubeCursor *cursor,
                                         struct PickcubeHit *hits,
                                         size_t capacity,
                                         size_t *count);
+
+/**
+ * A snap description with every field at its default: `struct_size` set, every mode
+ * (`PICKCUBE_SNAP_ALL`), the CAD default priority (all zeros), tolerance 0.01 world units, no
+ * camera (`view_projection` identity, `viewport` zero), no reference point, no working plane
+ * (the fields hold the world xy plane with grid spacing 0), polar step 45 degrees, no
+ * hysteresis, apparent intersections on, object mask 0xFFFFFFFF. Does not allocate.
+ */
+struct PickcubeSnapDesc pickcube_snap_desc_default(void);
+
+/**
+ * Snaps around a world-space cursor position: the best snap point within the tolerance, by
+ * the description's modes and ranking (see `PickcubeSnapDesc`). Writes it to `*out`; no snap
+ * is `PICKCUBE_OK` with `out->mode == PICKCUBE_SNAP_NONE` and every other field zero.
+ *
+ * The cursor's pick settings (shape, pick distance, filter, priority, mask, stickiness) are
+ * not used: the snap description carries everything. The cursor's snapping state is: its
+ * feature caches (recognised circles, midpoints, face centroids; built once per mesh on
+ * first use), its special points and exact circles, the straight edges it hovered recently
+ * (for `PICKCUBE_SNAP_EXTENSION` and `_PARALLEL`; this call updates them) and the previous
+ * winner (for hysteresis; this call updates it). Snapping a different scene than the last
+ * call forgets the hover history and the previous winner. Counts in the statistics like a
+ * pick.
+ *
+ * Threading as `pickcube_cursor_pick()`: reads the scene's last committed snapshot, any
+ * number of cursors at once. Allocates when a mesh is met for the first time (its feature
+ * cache) and when a call finds more candidates than any earlier call on this cursor.
+ *
+ * Returns `PICKCUBE_OK`, or (`*out` not written) `PICKCUBE_ERROR_NULL_ARGUMENT` (`cursor`,
+ * `scene`, `desc` or `out`), `PICKCUBE_ERROR_INVALID_ARGUMENT` (NaN, infinite or too large
+ * position, limit 1e15; any invalid field of `desc`: unknown mode bits, a priority entry
+ * that is not a single mode flag or repeats one, NaN or negative tolerance, pixel tolerance
+ * without a camera, a singular or non-finite camera, a cursor behind the camera, a booleans
+ * not 0 or 1, ...; `desc->struct_size` 0 or unknown), `PICKCUBE_ERROR_UNSUPPORTED`
+ * (`desc->struct_size` larger than this library knows), `PICKCUBE_ERROR_INVALID_HANDLE`,
+ * `PICKCUBE_ERROR_BUSY`.
+ *
+ * # Safety
+ * `cursor` and `scene` must be NULL or live; `desc` NULL or readable; `out` NULL or
+ * writable.
+ */
+PickcubeStatus pickcube_cursor_snap(PickcubeCursor *cursor,
+                                    const PickcubeScene *scene,
+                                    struct PickcubeVec3d position,
+                                    const struct PickcubeSnapDesc *desc,
+                                    struct PickcubeSnap *out);
+
+/**
+ * Snaps where a camera ray points (desktop mouse snapping): the cursor is placed where the
+ * ray first meets a surface, else where it crosses the working plane (if given), else at the
+ * nearest vertex or edge point within the tolerance of the ray; then it snaps there like
+ * `pickcube_cursor_snap()` (a pixel tolerance is converted at that depth).
+ * `out->cursor` is that position. A ray that places no cursor, or no snap there, is
+ * `PICKCUBE_OK` with `out->mode == PICKCUBE_SNAP_NONE` and every other field zero.
+ *
+ * Threading, state and allocation as `pickcube_cursor_snap()`.
+ *
+ * Returns the statuses of `pickcube_cursor_snap()`, with `PICKCUBE_ERROR_NULL_ARGUMENT` also
+ * for `ray` and `PICKCUBE_ERROR_INVALID_ARGUMENT` also for a non-finite ray origin, a zero or
+ * non-finite direction, or `max_distance` NaN or `<= 0` (use `INFINITY` for no limit).
+ *
+ * # Safety
+ * `cursor` and `scene` must be NULL or live; `ray` and `desc` NULL or readable; `out` NULL
+ * or writable.
+ */
+PickcubeStatus pickcube_cursor_snap_ray(PickcubeCursor *cursor,
+                                        const PickcubeScene *scene,
+                                        const struct PickcubeRay *ray,
+                                        const struct PickcubeSnapDesc *desc,
+                                        struct PickcubeSnap *out);
+
+/**
+ * Every snap candidate around `position`, ranked (the winner first, flagged `winner = 1`),
+ * each with the `PICKCUBE_SNAP_RULE_*` that decided its place: "why did it snap there".
+ * The first candidate is what `pickcube_cursor_snap()` would return at this position; this
+ * call does not change the hover history or the previous winner.
+ *
+ * Two-call idiom as `pickcube_cursor_pick_all()`: with `capacity` 0 (`candidates` may then
+ * be NULL) only `*count` is written, with the number of candidates. When `capacity` is too
+ * small, the first `capacity` candidates and `*count` = the required number are written and
+ * the call returns `PICKCUBE_ERROR_BUFFER_TOO_SMALL`. Otherwise the candidates and `*count`
+ * are written and the call returns `PICKCUBE_OK` (`*count` 0: nothing to snap to).
+ *
+ * Threading as `pickcube_cursor_snap()`. Allocates when a call finds more candidates than
+ * any earlier call on this cursor (the cursor keeps its buffer) and for new feature caches.
+ *
+ * Returns `PICKCUBE_OK`, `PICKCUBE_ERROR_BUFFER_TOO_SMALL`, or (nothing written) the other
+ * statuses of `pickcube_cursor_snap()`, with `PICKCUBE_ERROR_NULL_ARGUMENT` for `count` or
+ * for `candidates` NULL with `capacity > 0`, and `PICKCUBE_ERROR_INVALID_ARGUMENT` for a
+ * misaligned `candidates`.
+ *
+ * # Safety
+ * `cursor` and `scene` must be NULL or live; `desc` NULL or readable; `candidates` NULL or
+ * writable for `capacity` elements; `count` NULL or writable.
+ */
+PickcubeStatus pickcube_cursor_snap_candidates(PickcubeCursor *cursor,
+                                               const PickcubeScene *scene,
+                                               struct PickcubeVec3d position,
+                                               const struct PickcubeSnapDesc *desc,
+                                               struct PickcubeSnapCandidate *candidates,
+                                               size_t capacity,
+                                               size_t *count);
+
+/**
+ * Sets (replaces) the special points of an object for this cursor's snaps
+ * (`PICKCUBE_SNAP_SPECIAL`: a wall's base point, a socket). The points are in the object's
+ * mesh input coordinates (as passed to `pickcube_scene_add_mesh()`), so they move with the
+ * object's transform. `count` 0 removes the object's points.
+ *
+ * The points belong to the cursor, keyed by the id: they are copied (the array may be freed
+ * when the call returns) and kept until replaced or the cursor is released
+ * (`pickcube_cursor_reset()` keeps them). They apply to the object with this id in whatever
+ * scene is snapped; an id that is not a live object there is never met (no error). Snap
+ * cost grows with the number of objects that have special points near the cursor, not with
+ * the number of points.
+ *
+ * Allocates (the copy). Returns `PICKCUBE_OK`, or (nothing changed)
+ * `PICKCUBE_ERROR_NULL_ARGUMENT` (`cursor`, or `points` NULL with `count > 0`),
+ * `PICKCUBE_ERROR_INVALID_HANDLE` (`object` 0 or not a live cursor),
+ * `PICKCUBE_ERROR_INVALID_ARGUMENT` (a NaN, infinite or too large coordinate, limit 1e15;
+ * misaligned `points`), `PICKCUBE_ERROR_OUT_OF_MEMORY` (`count` overflows),
+ * `PICKCUBE_ERROR_BUSY`.
+ *
+ * # Safety
+ * `cursor` must be NULL or live; `points` NULL or readable for `count` elements.
+ */
+PickcubeStatus pickcube_cursor_set_special_points(PickcubeCursor *cursor,
+                                                  PickcubeObjectId object,
+                                                  const struct PickcubeVec3d *points,
+                                                  size_t count);
+
+/**
+ * Sets (replaces) exact circle data for edges of a mesh, from a B-rep: those edges are
+ * circles or arcs with the given centre, normal and radius (for `PICKCUBE_SNAP_CENTER` and
+ * `_ANGLE`) instead of what the circle fit recognises. `count` 0 removes the mesh's data.
+ * The other edges of the mesh are still fitted.
+ *
+ * The data belongs to the cursor, keyed by the mesh id: it is copied (the array may be
+ * freed when the call returns) and kept until replaced or the cursor is released
+ * (`pickcube_cursor_reset()` keeps it). It applies to the mesh with this id in whatever
+ * scene is snapped; an id that is not a live mesh there, or an edge index the mesh does not
+ * have, is never met (no error). The mesh's feature cache is rebuilt on its next snap.
+ *
+ * Allocates (the copy). Returns `PICKCUBE_OK`, or (nothing changed)
+ * `PICKCUBE_ERROR_NULL_ARGUMENT` (`cursor`, or `circles` NULL with `count > 0`),
+ * `PICKCUBE_ERROR_INVALID_HANDLE` (`mesh` 0 or not a live cursor),
+ * `PICKCUBE_ERROR_INVALID_ARGUMENT` (a non-finite centre, a zero or non-finite normal, a
+ * radius NaN or `<= 0`, non-zero `reserved`, misaligned `circles`),
+ * `PICKCUBE_ERROR_OUT_OF_MEMORY` (`count` overflows), `PICKCUBE_ERROR_BUSY`.
+ *
+ * # Safety
+ * `cursor` must be NULL or live; `circles` NULL or readable for `count` elements.
+ */
+PickcubeStatus pickcube_cursor_set_edge_circles(PickcubeCursor *cursor,
+                                                PickcubeMeshId mesh,
+                                                const struct PickcubeEdgeCircle *circles,
+                                                size_t count);
 
 #ifdef __cplusplus
 }  // extern "C"

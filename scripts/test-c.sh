@@ -147,7 +147,7 @@ build_and_run() {
     build_c "$@" && echo "built $out" && "$out"
 }
 
-C_TESTS="test_api test_picks test_bad_input test_threads"
+C_TESTS="test_api test_picks test_bad_input test_threads test_snap"
 for test in $C_TESTS; do
     src="$ROOT/tests/c/$test.c"
     for std in c99 c11; do

@@ -42,6 +42,9 @@ const RUST_PREFIXES: &[&str] = &[
     "pick_all",
     "pick_ray",
     "scene",
+    "snap",
+    "set_special_points",
+    "set_edge_circles",
 ];
 
 /// `"<c function>: <message without the Rust function name>"`.

@@ -9,17 +9,23 @@ use super::boundary::{
 };
 use super::scene::{PickcubeScene, scene_ref};
 use super::types::*;
-use crate::cursor::{Cursor, CursorStats};
+use crate::cursor::{Cursor, CursorOptions, CursorStats};
 use crate::error::{Error, ErrorKind, Result};
 use crate::query::{EntityFilter, Hit, PickRequest, Priority, Ray, RegionShape};
+use crate::snap::{SnapCandidate, SnapContext};
 
 /// Marks a live `PickcubeCursor`.
 const CURSOR_MAGIC: u64 = 0x5049_434B_4355_5253; // "PICKCURS"
 
 pub(super) struct CursorState {
-    cursor: Cursor,
+    pub(super) cursor: Cursor,
     /// Reused by `pickcube_cursor_pick_all`, so repeated calls do not allocate.
     hits: Vec<Hit>,
+    /// The cursor's snapping state: feature caches, special points, exact circles, hover
+    /// history and the previous winner.
+    pub(super) snap: SnapContext,
+    /// Reused by `pickcube_cursor_snap_candidates`.
+    pub(super) snap_candidates: Vec<SnapCandidate>,
     /// Serial of the scene of the last pick (0: none yet).
     scene: u64,
     /// Statistics of the cursor's work before its cache was last dropped for a scene change.
@@ -31,6 +37,8 @@ impl CursorState {
         Self {
             cursor,
             hits: Vec::new(),
+            snap: SnapContext::new(),
+            snap_candidates: Vec::new(),
             scene: 0,
             carried: CursorStats::default(),
         }
@@ -38,7 +46,8 @@ impl CursorState {
 
     /// Prepares a pick of `scene`: a cursor's cached state describes the scene it last
     /// picked, so moving to another scene starts from a clean cache (keeping the statistics).
-    fn prepare(&mut self, scene: &PickcubeScene) {
+    /// The snap context's hover history and previous winner belong to the old scene too.
+    pub(super) fn prepare(&mut self, scene: &PickcubeScene) {
         if self.scene != scene.serial {
             if self.scene != 0 {
                 let s = self.cursor.stats();
@@ -47,6 +56,7 @@ impl CursorState {
                 self.carried.exact_computations += s.exact_computations;
                 self.carried.nodes_visited += s.nodes_visited;
                 self.cursor.reset();
+                self.snap.reset_state();
             }
             self.scene = scene.serial;
         }
@@ -62,9 +72,14 @@ impl CursorState {
         }
     }
 
+    /// Statistics, coherence cache, sticky hit, snap feature caches, hover history and
+    /// previous snap winner; keeps the settings, special points and exact circles.
     fn reset(&mut self) {
         self.cursor.reset();
         self.hits.clear();
+        self.snap.reset_state();
+        self.snap.clear_caches();
+        self.snap_candidates.clear();
         self.carried = CursorStats::default();
     }
 }
@@ -111,7 +126,7 @@ impl PickcubeCursor {
 ///
 /// # Safety
 /// A non-null, aligned `ptr` must point to readable memory for `'a` (a live cursor).
-unsafe fn cursor_ref<'a>(ptr: *const PickcubeCursor) -> Result<&'a PickcubeCursor> {
+pub(super) unsafe fn cursor_ref<'a>(ptr: *const PickcubeCursor) -> Result<&'a PickcubeCursor> {
     // SAFETY: the caller of `cursor_ref` guarantees a non-null aligned `ptr` is a handle
     // (at least 8 readable bytes).
     unsafe { check_magic(ptr.cast::<u64>(), CURSOR_MAGIC, "cursor", "PickcubeCursor") }?;
@@ -122,7 +137,7 @@ unsafe fn cursor_ref<'a>(ptr: *const PickcubeCursor) -> Result<&'a PickcubeCurso
 
 /// Cursor settings with every field at its default: `struct_size` set, cube shape, pick
 /// distance 0.01, identity orientation, every entity kind, topology priority, object mask
-/// 0xFFFFFFFF. Does not allocate.
+/// 0xFFFFFFFF, coherence cache on, stickiness off. Does not allocate.
 #[unsafe(no_mangle)]
 pub extern "C" fn pickcube_cursor_desc_default() -> PickcubeCursorDesc {
     // The fallback (never used: nothing here can panic) has struct_size 0, which every
@@ -136,6 +151,7 @@ pub extern "C" fn pickcube_cursor_desc_default() -> PickcubeCursorDesc {
 
 fn cursor_desc_default() -> PickcubeCursorDesc {
     let request = PickRequest::default();
+    let options = CursorOptions::default();
     let q = request.orientation;
     PickcubeCursorDesc {
         struct_size: std::mem::size_of::<PickcubeCursorDesc>() as u32,
@@ -151,17 +167,21 @@ fn cursor_desc_default() -> PickcubeCursorDesc {
         priority: PICKCUBE_PRIORITY_TOPOLOGY,
         object_mask: request.object_mask,
         reserved: 0,
+        coherence: u32::from(options.coherence),
+        reserved2: 0,
+        stickiness: options.stickiness,
     }
 }
 
-/// Every `sizeof(PickcubeCursorDesc)` ever published, ascending.
-const CURSOR_DESC_SIZES: &[usize] = &[std::mem::size_of::<PickcubeCursorDesc>()];
+/// Every `sizeof(PickcubeCursorDesc)` ever published, ascending: 64 (up to `reserved`), 80
+/// (with `coherence`, `reserved2`, `stickiness`).
+const CURSOR_DESC_SIZES: &[usize] = &[64, std::mem::size_of::<PickcubeCursorDesc>()];
 
 /// Reads, checks and converts a cursor description.
 ///
 /// # Safety
 /// `desc` must be NULL or point to a readable description of its `struct_size`.
-unsafe fn request_from(desc: *const PickcubeCursorDesc) -> Result<PickRequest> {
+unsafe fn request_from(desc: *const PickcubeCursorDesc) -> Result<(PickRequest, CursorOptions)> {
     // SAFETY: the caller of `request_from` guarantees `desc` is NULL or readable for its struct_size.
     let desc = unsafe {
         read_sized(
@@ -204,6 +224,31 @@ unsafe fn request_from(desc: *const PickcubeCursorDesc) -> Result<PickRequest> {
             desc.reserved
         )));
     }
+    let coherence = match desc.coherence {
+        0 => false,
+        1 => true,
+        other => {
+            return Err(Error::invalid(format!(
+                "desc->coherence = {other} must be 0 (off) or 1 (on)"
+            )));
+        }
+    };
+    if desc.reserved2 != 0 {
+        return Err(Error::invalid(format!(
+            "desc->reserved2 = {} must be 0",
+            desc.reserved2
+        )));
+    }
+    let k = desc.stickiness;
+    if !(k == 0.0 || (k.is_finite() && k >= 1.0)) {
+        return Err(Error::invalid(format!(
+            "desc->stickiness = {k} must be 0 (off) or a finite factor >= 1"
+        )));
+    }
+    let options = CursorOptions {
+        coherence,
+        stickiness: k,
+    };
     let d = desc.pick_distance;
     if !(d.is_finite() && d >= 0.0) {
         return Err(Error::invalid(format!(
@@ -222,17 +267,19 @@ unsafe fn request_from(desc: *const PickcubeCursorDesc) -> Result<PickRequest> {
     request
         .validate()
         .map_err(|e| Error::new(e.kind(), format!("desc->{}", e.message())))?;
-    Ok(request)
+    Ok((request, options))
 }
 
 /// Creates a cursor with the given settings and writes it to `*out`.
 ///
 /// Allocates. The cursor is owned by the caller until `pickcube_cursor_release()`; it is not
-/// tied to a scene (pass the scene to each pick).
+/// tied to a scene (pass the scene to each pick). It owns its coherence cache, statistics
+/// and snapping state (feature caches, special points, exact circles, hover history).
 ///
 /// Returns `PICKCUBE_OK`, or (`*out` not written) `PICKCUBE_ERROR_NULL_ARGUMENT` (`desc` or
 /// `out`), `PICKCUBE_ERROR_INVALID_ARGUMENT` (negative, NaN or infinite pick distance, zero or
-/// non-finite orientation, unknown shape, priority or filter bits, non-zero `reserved`,
+/// non-finite orientation, unknown shape, priority or filter bits, non-zero `reserved` or
+/// `reserved2`, `coherence` not 0 or 1, `stickiness` not 0 and not a finite value >= 1,
 /// `struct_size` 0 or unknown and smaller), `PICKCUBE_ERROR_UNSUPPORTED` (`struct_size`
 /// larger than this library knows).
 ///
@@ -247,8 +294,8 @@ pub unsafe extern "C" fn pickcube_cursor_create(
         // SAFETY: `out` is NULL or writable (this function's safety contract).
         let out = unsafe { Out::new(out, "out") }?;
         // SAFETY: `desc` is NULL or a readable description (safety contract).
-        let request = unsafe { request_from(desc) }?;
-        let cursor = Cursor::new(request)?;
+        let (request, options) = unsafe { request_from(desc) }?;
+        let cursor = Cursor::with_options(request, options)?;
         let boxed = Box::new(PickcubeCursor {
             magic: CURSOR_MAGIC,
             state: Mutex::new(CursorState::new(cursor)),
@@ -259,6 +306,10 @@ pub unsafe extern "C" fn pickcube_cursor_create(
 }
 
 /// Replaces a cursor's settings; on failure the old settings stay. Does not allocate.
+///
+/// Clears the sticky hit (the stickiness rule starts afresh). Changing `coherence` or
+/// `stickiness` also drops the coherence cache (results are the same; the next pick is a
+/// fresh one). Statistics and snapping state are kept.
 ///
 /// Returns `PICKCUBE_OK`, the statuses of `pickcube_cursor_create()` for `desc`,
 /// `PICKCUBE_ERROR_INVALID_HANDLE` (not a live cursor) or `PICKCUBE_ERROR_BUSY`.
@@ -274,8 +325,14 @@ pub unsafe extern "C" fn pickcube_cursor_set_desc(
         // SAFETY: `cursor` is NULL or a live cursor (safety contract).
         let cursor = unsafe { cursor_ref(cursor) }?;
         // SAFETY: `desc` is NULL or a readable description (safety contract).
-        let request = unsafe { request_from(desc) }?;
-        cursor.lock()?.cursor.set_request(request)
+        let (request, options) = unsafe { request_from(desc) }?;
+        let mut state = cursor.lock()?;
+        state.cursor.set_request(request)?;
+        if *state.cursor.options() != options {
+            // Validated like `request_from`, so this cannot fail after the request changed.
+            state.cursor.set_options(options)?;
+        }
+        Ok(())
     })
 }
 
@@ -317,7 +374,11 @@ pub unsafe extern "C" fn pickcube_cursor_release(cursor: *mut PickcubeCursor) {
     })
 }
 
-/// Clears a cursor's statistics and cached state (keeps its settings). Does not allocate.
+/// Clears a cursor's statistics and cached state: the counters of `pickcube_cursor_stats()`,
+/// the coherence cache, the sticky hit of the stickiness rule, and the snapping state (feature
+/// caches, hover history of extension and parallel snaps, previous snap winner of the
+/// hysteresis). Keeps the settings, the special points and the exact circles. The next pick
+/// is computed from scratch. Does not allocate.
 ///
 /// Returns `PICKCUBE_OK`, `PICKCUBE_ERROR_NULL_ARGUMENT`, `PICKCUBE_ERROR_INVALID_HANDLE` or
 /// `PICKCUBE_ERROR_BUSY`.
@@ -362,7 +423,7 @@ pub unsafe extern "C" fn pickcube_cursor_stats(
     })
 }
 
-fn vec3(v: DVec3) -> PickcubeVec3d {
+pub(super) fn vec3(v: DVec3) -> PickcubeVec3d {
     PickcubeVec3d {
         x: v.x,
         y: v.y,
@@ -370,7 +431,7 @@ fn vec3(v: DVec3) -> PickcubeVec3d {
     }
 }
 
-fn dvec3(v: PickcubeVec3d) -> DVec3 {
+pub(super) fn dvec3(v: PickcubeVec3d) -> DVec3 {
     DVec3::new(v.x, v.y, v.z)
 }
 

@@ -22,6 +22,8 @@ mod info;
 mod scene;
 // Cursors and picks.
 mod cursor;
+// Snapping.
+mod snap;
 // Guard and pointer checks (nothing exported).
 mod boundary;
 
@@ -31,4 +33,5 @@ mod tests;
 pub use cursor::*;
 pub use info::*;
 pub use scene::*;
+pub use snap::*;
 pub use types::*;

@@ -19,7 +19,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 enable_testing()
 
-set(PICKCUBE_C_TESTS test_api test_picks test_bad_input test_threads)
+set(PICKCUBE_C_TESTS test_api test_picks test_bad_input test_threads test_snap)
 foreach(test ${PICKCUBE_C_TESTS})
   foreach(kind shared static)
     if(kind STREQUAL "shared")

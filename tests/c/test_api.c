@@ -19,11 +19,13 @@ PC_STATIC_ASSERT(sizeof(PickcubeQuatd) == 32, quatd_size);
 PC_STATIC_ASSERT(sizeof(PickcubeTransform) == 128, transform_size);
 PC_STATIC_ASSERT(sizeof(PickcubeRay) == 56, ray_size);
 PC_STATIC_ASSERT(offsetof(PickcubeRay, max_distance) == 48, ray_max_distance);
-PC_STATIC_ASSERT(sizeof(PickcubeCursorDesc) == 64, cursor_desc_size);
+PC_STATIC_ASSERT(sizeof(PickcubeCursorDesc) == 80, cursor_desc_size);
 PC_STATIC_ASSERT(offsetof(PickcubeCursorDesc, pick_distance) == 8, cursor_desc_distance);
 PC_STATIC_ASSERT(offsetof(PickcubeCursorDesc, orientation) == 16, cursor_desc_orientation);
 PC_STATIC_ASSERT(offsetof(PickcubeCursorDesc, filter) == 48, cursor_desc_filter);
 PC_STATIC_ASSERT(offsetof(PickcubeCursorDesc, object_mask) == 56, cursor_desc_mask);
+PC_STATIC_ASSERT(offsetof(PickcubeCursorDesc, coherence) == 64, cursor_desc_coherence);
+PC_STATIC_ASSERT(offsetof(PickcubeCursorDesc, stickiness) == 72, cursor_desc_stickiness);
 PC_STATIC_ASSERT(sizeof(PickcubeCursorStats) == 32, cursor_stats_size);
 PC_STATIC_ASSERT(sizeof(PickcubeHit) == 104, hit_size);
 PC_STATIC_ASSERT(offsetof(PickcubeHit, object_id) == 8, hit_object);
@@ -111,7 +113,7 @@ static void test_layout_query(void) {
     CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_TRANSFORM), 1);
     CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_RAY), 3);
     CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_MESH_DESC), 17);
-    CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_CURSOR_DESC), 8);
+    CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_CURSOR_DESC), 11);
     CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_CURSOR_STATS), 4);
     CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_HIT), 11);
     CHECK_EQ_U64(pickcube_struct_field_count(1234), 0);
@@ -149,6 +151,9 @@ static void test_layout_query(void) {
     LAYOUT_FIELD(PICKCUBE_STRUCT_CURSOR_DESC, PickcubeCursorDesc, 5, priority);
     LAYOUT_FIELD(PICKCUBE_STRUCT_CURSOR_DESC, PickcubeCursorDesc, 6, object_mask);
     LAYOUT_FIELD(PICKCUBE_STRUCT_CURSOR_DESC, PickcubeCursorDesc, 7, reserved);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_CURSOR_DESC, PickcubeCursorDesc, 8, coherence);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_CURSOR_DESC, PickcubeCursorDesc, 9, reserved2);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_CURSOR_DESC, PickcubeCursorDesc, 10, stickiness);
 
     LAYOUT_FIELD(PICKCUBE_STRUCT_CURSOR_STATS, PickcubeCursorStats, 0, picks);
     LAYOUT_FIELD(PICKCUBE_STRUCT_CURSOR_STATS, PickcubeCursorStats, 1, cache_hits);

@@ -459,7 +459,7 @@ static void test_bad_cursor_desc(void) {
     memset(&big, 0, sizeof big);
     big.desc = pickcube_cursor_desc_default();
     big.desc.struct_size = (uint32_t)sizeof big;
-    CHECK_CURSOR_REJECTED(PICKCUBE_ERROR_UNSUPPORTED, "desc->struct_size = 80 is larger", big.desc);
+    CHECK_CURSOR_REJECTED(PICKCUBE_ERROR_UNSUPPORTED, "desc->struct_size = 96 is larger", big.desc);
 
     /* Pick distance 0 and a rotated cube are valid. */
     d = pickcube_cursor_desc_default();

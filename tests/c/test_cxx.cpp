@@ -13,7 +13,7 @@ static_assert(std::is_trivially_copyable<PickcubeHit>::value, "PickcubeHit is PO
 static_assert(std::is_trivially_copyable<PickcubeMeshDesc>::value, "PickcubeMeshDesc is POD");
 static_assert(sizeof(PickcubeHit) == 104, "PickcubeHit size");
 static_assert(offsetof(PickcubeHit, edge_parameter) == 96, "PickcubeHit layout");
-static_assert(sizeof(PickcubeCursorDesc) == 64, "PickcubeCursorDesc size");
+static_assert(sizeof(PickcubeCursorDesc) == 80, "PickcubeCursorDesc size");
 static_assert(sizeof(PickcubeTransform) == 128, "PickcubeTransform size");
 static_assert(std::is_same<PickcubeStatus, int32_t>::value, "status is int32_t");
 static_assert(std::is_same<PickcubeObjectId, uint64_t>::value, "ids are uint64_t");
