@@ -203,3 +203,133 @@ fn picks_through_the_c_functions_equal_the_rust_api() {
         }
     }
 }
+
+#[test]
+fn snapping_on_a_held_cursor_is_busy() {
+    let f = Fixture::new();
+    let desc = pickcube_snap_desc_default();
+    let position = PickcubeVec3d {
+        x: 0.5,
+        y: 0.5,
+        z: 0.0,
+    };
+    let ray = PickcubeRay {
+        origin: PickcubeVec3d {
+            x: 0.5,
+            y: 0.5,
+            z: 1.0,
+        },
+        direction: PickcubeVec3d {
+            x: 0.0,
+            y: 0.0,
+            z: -1.0,
+        },
+        max_distance: f64::INFINITY,
+    };
+    let point = PickcubeVec3d::default();
+    let circle = PickcubeEdgeCircle {
+        normal: PickcubeVec3d {
+            x: 0.0,
+            y: 0.0,
+            z: 1.0,
+        },
+        radius: 1.0,
+        ..PickcubeEdgeCircle::default()
+    };
+    let mut snap = PickcubeSnap::default();
+    let mut candidates = [PickcubeSnapCandidate::default(); 4];
+    let mut count = 0usize;
+    let held = f.cursor().lock().map_err(|e| e.message().to_owned());
+    let held = held.expect("the cursor is free");
+    // SAFETY: live handles, valid inputs and outputs for every call.
+    unsafe {
+        let status = pickcube_cursor_snap(f.cursor, f.scene, position, &desc, &mut snap);
+        assert_eq!(status, PICKCUBE_ERROR_BUSY);
+        assert!(last_error().contains("pickcube_cursor_snap: cursor is in use"));
+        let status = pickcube_cursor_snap_ray(f.cursor, f.scene, &ray, &desc, &mut snap);
+        assert_eq!(status, PICKCUBE_ERROR_BUSY);
+        let status = pickcube_cursor_snap_candidates(
+            f.cursor,
+            f.scene,
+            position,
+            &desc,
+            candidates.as_mut_ptr(),
+            candidates.len(),
+            &mut count,
+        );
+        assert_eq!(status, PICKCUBE_ERROR_BUSY);
+        let status = pickcube_cursor_set_special_points(f.cursor, 1, &point, 1);
+        assert_eq!(status, PICKCUBE_ERROR_BUSY);
+        let status = pickcube_cursor_set_edge_circles(f.cursor, 1, &circle, 1);
+        assert_eq!(status, PICKCUBE_ERROR_BUSY);
+        assert!(last_error().contains("pickcube_cursor_set_edge_circles: cursor is in use"));
+    }
+    assert_eq!(count, 0);
+    assert_eq!(snap, PickcubeSnap::default());
+    drop(held);
+    let mut desc = desc;
+    desc.tolerance = 0.1;
+    let corner = PickcubeVec3d {
+        x: 0.97,
+        y: 0.96,
+        z: 0.0,
+    };
+    // SAFETY: live handles, valid inputs and outputs.
+    let status = unsafe { pickcube_cursor_snap(f.cursor, f.scene, corner, &desc, &mut snap) };
+    assert_eq!(status, PICKCUBE_OK);
+    assert_eq!(snap.mode, PICKCUBE_SNAP_ENDPOINT);
+}
+
+#[test]
+fn snaps_through_the_c_functions_equal_the_rust_api() {
+    use crate::snap::{SnapContext, SnapDesc};
+    let f = Fixture::new();
+    let mut scene = crate::Scene::new();
+    let mesh = scene
+        .add_mesh(&crate::MeshDesc::new(
+            crate::Positions::packed_f32(&QUAD),
+            &QUAD_TRIANGLES,
+        ))
+        .expect("a valid mesh");
+    scene
+        .add_object(mesh, glam::DAffine3::IDENTITY, 7)
+        .expect("a valid object");
+    let snapshot = scene.commit();
+    let mut cursor = crate::Cursor::new(crate::PickRequest::default()).expect("valid settings");
+    let mut ctx = SnapContext::new();
+    let rust_desc = SnapDesc {
+        tolerance: 0.1,
+        ..SnapDesc::default()
+    };
+    let mut desc = pickcube_snap_desc_default();
+    desc.tolerance = 0.1;
+    for &(x, y, z) in &[
+        (0.97, 0.96, 0.02),
+        (0.53, 0.03, 0.0),
+        (0.52, 0.47, 0.03),
+        (0.3, 0.6, 0.0),
+        (3., 3., 3.),
+    ] {
+        let mut c_snap = PickcubeSnap::default();
+        let position = PickcubeVec3d { x, y, z };
+        // SAFETY: live handles, valid inputs and output.
+        let status =
+            unsafe { pickcube_cursor_snap(f.cursor, f.scene, position, &desc, &mut c_snap) };
+        assert_eq!(status, PICKCUBE_OK);
+        let rust = cursor
+            .snap(&snapshot, glam::DVec3::new(x, y, z), &rust_desc, &mut ctx)
+            .expect("a valid snap");
+        match rust {
+            None => assert_eq!(c_snap, PickcubeSnap::default()),
+            Some(s) => {
+                assert_eq!(c_snap.mode, s.mode as u32);
+                assert_eq!(c_snap.point, super::cursor::vec3(s.point));
+                assert_eq!(c_snap.distance, s.distance);
+                assert_eq!(c_snap.rule, s.rule as u32);
+                assert_eq!(c_snap.index, s.index);
+                assert_eq!(c_snap.candidate_count, s.candidate_count);
+                assert_eq!(c_snap.hit_count as usize, s.hits.iter().flatten().count());
+            }
+        }
+    }
+}
