@@ -37,9 +37,9 @@ use glam::DVec3;
 
 use crate::error::Result;
 use crate::query::{
-    Candidate, EntityKind, Hit, ObjectFrame, PickRequest, QueryFrame, QueryScratch, RegionShape,
-    best_of_kinds_from, candidate_objects, check_position, clearance, clearance_except,
-    compare_hits, finish, inside_objects, interior_hit, kind_passes,
+    Candidate, EntityKind, FrameCache, Hit, ObjectFrame, PickRequest, QueryFrame, QueryScratch,
+    RegionShape, best_of_kinds_from, candidate_objects, check_position, clearance,
+    clearance_except, compare_hits, finish, inside_objects, interior_hit, kind_passes,
 };
 use crate::scene::{ObjectId, Snapshot};
 
@@ -365,6 +365,7 @@ impl Coherence {
         self.last_position = Some(position);
 
         let frame = QueryFrame::new(request, position);
+        let mut frames = FrameCache::new();
         let (kinds, n, one_kind_at_a_time) = kind_passes(request);
         let mut skipped_any = false;
         let mut found: Option<Candidate> = None;
@@ -382,7 +383,15 @@ impl Coherence {
                     break;
                 }
                 candidate_objects(snapshot, request, &frame, scratch);
-                found = best_of_kinds_from(snapshot, request, &frame, &[kind], scratch, start);
+                found = best_of_kinds_from(
+                    snapshot,
+                    request,
+                    &frame,
+                    &[kind],
+                    scratch,
+                    &mut frames,
+                    start,
+                );
                 if let Some(winner) = found {
                     self.certify(kind, &winner, snapshot, request, position, scratch);
                     break;
@@ -406,7 +415,15 @@ impl Coherence {
                     .winner
                     .and_then(|w| self.warm_start(snapshot, &frame, w.kind))
                     .filter(|c| open[..m].contains(&c.hit.kind));
-                found = best_of_kinds_from(snapshot, request, &frame, &open[..m], scratch, start);
+                found = best_of_kinds_from(
+                    snapshot,
+                    request,
+                    &frame,
+                    &open[..m],
+                    scratch,
+                    &mut frames,
+                    start,
+                );
                 if found.is_none() {
                     for &kind in &open[..m] {
                         self.measure_zone(kind, snapshot, request, position, scratch);

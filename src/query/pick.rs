@@ -284,25 +284,64 @@ pub(crate) fn candidate_objects(
 }
 
 /// The best candidate of the kinds in `kinds` over the candidate objects, or `None`.
-fn best_of_kinds(
-    snapshot: &Snapshot,
+fn best_of_kinds<'s>(
+    snapshot: &'s Snapshot,
     request: &PickRequest,
     frame: &QueryFrame,
     kinds: &[EntityKind],
     scratch: &mut QueryScratch,
+    frames: &mut FrameCache<'s>,
 ) -> Option<Candidate> {
-    best_of_kinds_from(snapshot, request, frame, kinds, scratch, None)
+    best_of_kinds_from(snapshot, request, frame, kinds, scratch, frames, None)
+}
+
+/// Object frames of one pick, kept across the per-kind searches of topology priority (each
+/// costs a few hundred instructions to build). Keyed by object slot; no allocation.
+pub(crate) struct FrameCache<'s> {
+    entries: [Option<(u32, ObjectFrame<'s>)>; 8],
+    len: usize,
+}
+
+impl<'s> FrameCache<'s> {
+    pub(crate) fn new() -> Self {
+        Self {
+            entries: [None; 8],
+            len: 0,
+        }
+    }
+
+    #[inline]
+    pub(crate) fn get(
+        &mut self,
+        snapshot: &'s Snapshot,
+        slot: u32,
+        frame: &QueryFrame,
+    ) -> ObjectFrame<'s> {
+        for entry in self.entries[..self.len].iter().flatten() {
+            if entry.0 == slot {
+                return entry.1;
+            }
+        }
+        let instance = snapshot.slot(slot).expect("candidate slots are live");
+        let built = ObjectFrame::new(instance, frame);
+        if self.len < self.entries.len() {
+            self.entries[self.len] = Some((slot, built));
+            self.len += 1;
+        }
+        built
+    }
 }
 
 /// [`best_of_kinds`] starting from a known candidate (a warm start: its distance prunes the
 /// search from the first node on). `start` must be a genuine candidate at this position: the
 /// result is the best of it and everything the search finds.
-pub(crate) fn best_of_kinds_from(
-    snapshot: &Snapshot,
+pub(crate) fn best_of_kinds_from<'s>(
+    snapshot: &'s Snapshot,
     request: &PickRequest,
     frame: &QueryFrame,
     kinds: &[EntityKind],
     scratch: &mut QueryScratch,
+    frames: &mut FrameCache<'s>,
     start: Option<Candidate>,
 ) -> Option<Candidate> {
     let mut best: Option<Candidate> = start;
@@ -311,8 +350,7 @@ pub(crate) fn best_of_kinds_from(
         if box_distance_sq > current {
             break; // objects are sorted by box distance
         }
-        let instance = snapshot.slot(slot).expect("candidate slots are live");
-        let object = ObjectFrame::new(instance, frame);
+        let object = frames.get(snapshot, slot, frame);
         for &kind in kinds {
             search_kind(
                 &object,
@@ -507,12 +545,13 @@ pub fn pick(
         return Ok(None);
     }
     let (kinds, n, one_kind_at_a_time) = kind_passes(request);
+    let mut frames = FrameCache::new();
     let found = if one_kind_at_a_time {
-        kinds[..n]
-            .iter()
-            .find_map(|&kind| best_of_kinds(snapshot, request, &frame, &[kind], scratch))
+        kinds[..n].iter().find_map(|&kind| {
+            best_of_kinds(snapshot, request, &frame, &[kind], scratch, &mut frames)
+        })
     } else {
-        best_of_kinds(snapshot, request, &frame, &kinds[..n], scratch)
+        best_of_kinds(snapshot, request, &frame, &kinds[..n], scratch, &mut frames)
     };
     if let Some(candidate) = found {
         return Ok(Some(finish(snapshot, &frame, candidate)));
