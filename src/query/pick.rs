@@ -283,18 +283,6 @@ pub(crate) fn candidate_objects(
     objects.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
 }
 
-/// The best candidate of the kinds in `kinds` over the candidate objects, or `None`.
-fn best_of_kinds<'s>(
-    snapshot: &'s Snapshot,
-    request: &PickRequest,
-    frame: &QueryFrame,
-    kinds: &[EntityKind],
-    scratch: &mut QueryScratch,
-    frames: &mut FrameCache<'s>,
-) -> Option<Candidate> {
-    best_of_kinds_from(snapshot, request, frame, kinds, scratch, frames, None)
-}
-
 /// Object frames of one pick, kept across the per-kind searches of topology priority (each
 /// costs a few hundred instructions to build). Keyed by object slot; no allocation.
 pub(crate) struct FrameCache<'s> {
@@ -537,6 +525,19 @@ pub fn pick(
     position: DVec3,
     scratch: &mut QueryScratch,
 ) -> Result<Option<Hit>> {
+    pick_near_face(snapshot, request, position, scratch, None)
+}
+
+/// [`pick`] with a face known to lie at (or next to) the position, `(object slot, triangle
+/// slot)`: the ray pick's hit triangle. It starts the face search (a warm start), so that
+/// search only visits what could tie with it.
+pub(crate) fn pick_near_face<'s>(
+    snapshot: &'s Snapshot,
+    request: &PickRequest,
+    position: DVec3,
+    scratch: &mut QueryScratch,
+    known_face: Option<(u32, u32)>,
+) -> Result<Option<Hit>> {
     check_position(position, "pick")?;
     request.validate()?;
     let frame = QueryFrame::new(request, position);
@@ -546,12 +547,54 @@ pub fn pick(
     }
     let (kinds, n, one_kind_at_a_time) = kind_passes(request);
     let mut frames = FrameCache::new();
+    let face_start = |frames: &mut FrameCache<'s>| {
+        let (slot, primitive) = known_face?;
+        let object = frames.get(snapshot, slot, &frame);
+        let hit = object.primitive(
+            &frame,
+            EntityKind::Face,
+            primitive as usize,
+            f64::INFINITY,
+            true,
+        )?;
+        Some(Candidate {
+            hit,
+            slot,
+            primitive,
+        })
+    };
     let found = if one_kind_at_a_time {
         kinds[..n].iter().find_map(|&kind| {
-            best_of_kinds(snapshot, request, &frame, &[kind], scratch, &mut frames)
+            let start = if kind == EntityKind::Face {
+                face_start(&mut frames)
+            } else {
+                None
+            };
+            best_of_kinds_from(
+                snapshot,
+                request,
+                &frame,
+                &[kind],
+                scratch,
+                &mut frames,
+                start,
+            )
         })
     } else {
-        best_of_kinds(snapshot, request, &frame, &kinds[..n], scratch, &mut frames)
+        let start = if request.filter.contains(EntityKind::Face) {
+            face_start(&mut frames)
+        } else {
+            None
+        };
+        best_of_kinds_from(
+            snapshot,
+            request,
+            &frame,
+            &kinds[..n],
+            scratch,
+            &mut frames,
+            start,
+        )
     };
     if let Some(candidate) = found {
         return Ok(Some(finish(snapshot, &frame, candidate)));

@@ -4,7 +4,7 @@ use std::cmp::Ordering;
 
 use glam::{DAffine3, DVec3};
 
-use super::pick::{QueryScratch, pick};
+use super::pick::{QueryScratch, pick_near_face};
 use super::{EntityKind, Hit, NO_INDEX, PickRequest, Priority, Ray, compare_hits};
 use crate::bvh::{TraversalCounters, ray_box_entry, traverse};
 use crate::error::Result;
@@ -152,7 +152,13 @@ pub fn pick_ray(
     {
         let (dir, _) = normalized(ray);
         let position = ray.origin + dir * hit.t;
-        let found = pick(snapshot, request, position, scratch)?;
+        let found = pick_near_face(
+            snapshot,
+            request,
+            position,
+            scratch,
+            Some((hit.slot, hit.primitive)),
+        )?;
         // The face the ray met is always a candidate, even when rounding puts the hit point a
         // hair outside a region of zero size.
         if found.is_none() && request.filter.contains(EntityKind::Face) {
