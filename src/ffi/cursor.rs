@@ -46,7 +46,8 @@ impl CursorState {
 
     /// Prepares a pick of `scene`: a cursor's cached state describes the scene it last
     /// picked, so moving to another scene starts from a clean cache (keeping the statistics).
-    /// The snap context's hover history and previous winner belong to the old scene too.
+    /// The snap context's hover history and previous winner are dropped too (they name the
+    /// old scene's objects); its special points and exact circles are caller data and stay.
     pub(super) fn prepare(&mut self, scene: &PickcubeScene) {
         if self.scene != scene.serial {
             if self.scene != 0 {
