@@ -408,7 +408,8 @@ public:
     }
     T *operator->() { return &value(); }
     T &operator*() & { return value(); }
-    T value_or(T other) const & { return ok() ? *value_ : other; }
+    T value_or(T other) const & { return ok() ? *value_ : std::move(other); }
+    T value_or(T other) && { return ok() ? std::move(*value_) : std::move(other); }
 
 private:
     void fail_if_error() const {
