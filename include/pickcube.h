@@ -448,64 +448,6 @@ typedef struct PickcubeCursor PickcubeCursor;
 #define PICKCUBE_SNAP_RULE_TIE_BREAK 5
 
 /**
- * Coordinates larger than this (after subtracting the mesh centre) are rejected: beyond it
- * `f32` local storage loses more than about a millionth of the extent.
- */
-#define MAX_COORDINATE 1.0e15
-
-/**
- * Default feature angle: 30°.
- */
-#define MeshDesc_DEFAULT_FEATURE_ANGLE_DEGREES 30.0
-
-/**
- * Default coplanarity tolerance: 0.05°.
- */
-#define MeshDesc_DEFAULT_COPLANAR_ANGLE_DEGREES 0.05
-
-/**
- * "No index": the triangle of a non-face hit, the element of an interior hit without one.
- */
-#define NO_INDEX UINT32_MAX
-
-/**
- * Largest coordinate accepted for query positions, in world units.
- */
-#define MAX_POSITION 1.0e15
-
-/**
- * Largest translation accepted, in world units.
- */
-#define MAX_TRANSLATION 1.0e15
-
-/**
- * Number of snap modes (including the ORTHO and POLAR constraints).
- */
-#define SNAP_MODE_COUNT 14
-
-/**
- * At most this many segments (and triangles) nearest to the cursor take part in the pairwise
- * intersection tests, so a dense region costs at most about 2000 pair tests.
- */
-#define MAX_INTERSECTION_PRIMITIVES 64
-
-/**
- * How many recently hovered straight edges extension and parallel snaps remember (as
- * FreeCAD's `lastObj`).
- */
-#define HOVER_HISTORY 8
-
-/**
- * A set of entity kinds: the pick filter.
- */
-typedef struct EntityFilter EntityFilter;
-
-/**
- * A set of snap modes as `u32` flags (`PICKCUBE_SNAP_*` in C).
- */
-typedef struct SnapModes SnapModes;
-
-/**
  * Result of every fallible function: `PICKCUBE_OK` (0) or one of the `PICKCUBE_ERROR_*`
  * codes. Values are stable and never reused. On failure `pickcube_last_error_message()`
  * tells which argument, index and value were wrong.
@@ -1229,66 +1171,6 @@ typedef struct PickcubeEdgeCircle {
  * published snapshot; a scene whose edit panicked refuses further edits.
  */
 #define PICKCUBE_ERROR_INTERNAL 8
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-/**
- * Every mode, in flag-bit order.
- */
-#define SnapMode_EVERY { Endpoint, Midpoint, Center, Angle, Intersection, Perpendicular, Extension, Parallel, NearEdge, NearFace, Grid, Special, Ortho, Polar, }
-
-/**
- * The CAD default: endpoint, special, center, midpoint, angle, intersection,
- * perpendicular, extension, parallel, ortho, polar, near edge, near face, grid.
- */
-#define SnapPriority_CAD_DEFAULT { Endpoint, Special, Center, Midpoint, Angle, Intersection, Perpendicular, Extension, Parallel, Ortho, Polar, NearEdge, NearFace, Grid, }
-
-/**
- * The angles of [`SnapMode::Angle`], in degrees (FreeCAD's list).
- */
-#define SNAP_ANGLES_DEGREES { 0, 30, 45, 60, 90, 120, 135, 150, 180, 210, 225, 240, 270, 300, 315, 330, }
 
 #ifdef __cplusplus
 extern "C" {
