@@ -1145,6 +1145,7 @@ struct Plan {
     cad: bool,
     dynamic: bool,
     meshes: Vec<PathBuf>,
+    only: Option<Vec<String>>,
 }
 
 impl Plan {
@@ -1152,9 +1153,7 @@ impl Plan {
         let quick = options.quick;
         Self {
             quick,
-            queries: options
-                .queries
-                .unwrap_or(if quick { 1_000 } else { 10_000 }),
+            queries: options.queries.unwrap_or(if quick { 1_000 } else { 5_000 }),
             slow_cap: if quick { 100 } else { 300 },
             pds: if quick {
                 vec![PD_MAIN]
@@ -1169,6 +1168,7 @@ impl Plan {
             cad: true,
             dynamic: !quick,
             meshes: options.meshes.clone(),
+            only: options.only.clone(),
         }
     }
 }
@@ -1268,6 +1268,9 @@ fn run_workload(
             bytes_per_triangle: w.positions.len() as f64 * 4.0 / w.triangle_count() as f64,
         }));
         systems.push(Box::new(Boxes::build(w)));
+    }
+    if let Some(only) = &plan.only {
+        systems.retain(|s| s.name() == "pickcube" || only.iter().any(|o| o == s.name()));
     }
     for s in &systems {
         println!(

@@ -18,6 +18,8 @@ pub struct Options {
     pub checks: Option<usize>,
     /// Extra meshes (`--mesh FILE`, repeatable; OBJ, OFF, STL, PLY).
     pub meshes: Vec<PathBuf>,
+    /// (anchors) Only these systems (plus the `pickcube` reference), e.g. for profiling.
+    pub only: Option<Vec<String>>,
 }
 
 /// Options help text.
@@ -28,7 +30,8 @@ pub const OPTIONS_HELP: &str = "\
   --queries N        queries per stream
   --checks N         queries per stream compared with the brute-force oracle
                      (default: all at 10k, hundreds at 100k, dozens beyond; 0 = skip)
-  --mesh FILE        (anchors) also run on this OBJ/OFF/STL/PLY mesh; repeatable";
+  --mesh FILE        (anchors) also run on this OBJ/OFF/STL/PLY mesh; repeatable
+  --only LIST        (anchors) only these systems, e.g. pickcube,embree (pickcube always runs)";
 
 /// Parses `10k`, `1M`, `4m`, `250000`, `1.5M` as a count.
 pub fn parse_count(text: &str) -> Result<usize, String> {
@@ -72,6 +75,14 @@ pub fn parse(args: &[String]) -> Result<Options, String> {
                     return Err("--sizes needs at least one size".into());
                 }
                 options.sizes = Some(sizes);
+            }
+            "--only" => {
+                options.only = Some(
+                    value("--only")?
+                        .split(',')
+                        .map(|s| s.trim().to_string())
+                        .collect(),
+                )
             }
             "--mesh" => options.meshes.push(PathBuf::from(value("--mesh")?)),
             "--queries" => options.queries = Some(parse_count(&value("--queries")?)?),
