@@ -111,7 +111,7 @@ run exported-symbols check_exports
 CBINDGEN=$(command -v cbindgen || echo "$HOME/.cargo/bin/cbindgen")
 if [ -x "$CBINDGEN" ]; then
     run header-up-to-date bash -c "cd '$ROOT' && '$CBINDGEN' --quiet --config cbindgen.toml \
-        --output include/pickcube.h --verify src/ffi/mod.rs"
+        --crate pickcube --output include/pickcube.h --verify"
 fi
 if command -v clang >/dev/null 2>&1; then
     run header-clang-c99-weverything clang -std=c99 -Weverything -Werror -Wno-unused-macros \

@@ -1,8 +1,8 @@
 //! The committed C header `include/pickcube.h` must be exactly what cbindgen generates from
-//! `src/ffi` with `cbindgen.toml` now: a change to the C ABI without regenerating the header
+//! the crate (whose C interface is `src/ffi`) with `cbindgen.toml` now: a change to the C ABI without regenerating the header
 //! fails this test.
 //!
-//! Regenerate with `cbindgen --config cbindgen.toml --output include/pickcube.h src/ffi/mod.rs`
+//! Regenerate with `cbindgen --config cbindgen.toml --crate pickcube --output include/pickcube.h`
 //! (cbindgen 0.29.4), or run this test with `PICKCUBE_UPDATE_HEADER=1`.
 
 use std::path::Path;
@@ -12,9 +12,9 @@ fn generated_header(root: &Path) -> Vec<u8> {
         .expect("cbindgen.toml is a valid cbindgen configuration");
     let bindings = cbindgen::Builder::new()
         .with_config(config)
-        .with_src(root.join("src/ffi/mod.rs"))
+        .with_crate(root)
         .generate()
-        .expect("cbindgen generates the header from src/ffi");
+        .expect("cbindgen generates the header from the crate");
     let mut out = Vec::new();
     bindings.write(&mut out);
     out
@@ -42,7 +42,7 @@ fn committed_header_matches_cbindgen_output() {
         .unwrap_or(generated.lines().count().min(committed.lines().count()));
     panic!(
         "include/pickcube.h is out of date (first difference at line {}):\n  generated: {:?}\n  committed: {:?}\n\
-         Regenerate with `cbindgen --config cbindgen.toml --output include/pickcube.h src/ffi/mod.rs` \
+         Regenerate with `cbindgen --config cbindgen.toml --crate pickcube --output include/pickcube.h` \
          or `PICKCUBE_UPDATE_HEADER=1 cargo test --test header`.",
         first_difference + 1,
         generated

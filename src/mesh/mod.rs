@@ -189,8 +189,12 @@ pub struct MeshDesc<'a> {
 
 impl<'a> MeshDesc<'a> {
     /// Default feature angle: 30°.
+    ///
+    /// cbindgen:ignore
     pub const DEFAULT_FEATURE_ANGLE_DEGREES: f64 = 30.0;
     /// Default coplanarity tolerance: 0.05°.
+    ///
+    /// cbindgen:ignore
     pub const DEFAULT_COPLANAR_ANGLE_DEGREES: f64 = 0.05;
 
     /// A description with the given positions and triangles and every option at its default.
