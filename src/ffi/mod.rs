@@ -1,7 +1,7 @@
 //! The C ABI: the only module with `unsafe` code.
 //!
 //! Every export is `extern "C"`, `#[unsafe(no_mangle)]`, named `pickcube_*`, and runs inside
-//! one panic guard ([`boundary`]'s `guard`), which maps [`crate::ErrorKind`] to a
+//! one panic guard (`boundary::guard`), which maps [`crate::ErrorKind`] to a
 //! `PICKCUBE_ERROR_*` status, records the thread-local message, and turns a panic into
 //! `PICKCUBE_ERROR_INTERNAL`. Pointers are null- and alignment-checked; enums and flags cross
 //! as `u32` and are validated; input structs are read through their `struct_size`.
