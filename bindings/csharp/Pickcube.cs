@@ -4,7 +4,7 @@
 //   using (var cursor = new Pickcube.Cursor(pickDistance: 0.05))
 //   {
 //       MeshId mesh = scene.AddMesh(positions, triangles);        // float[] xyz, uint[]
-//       ObjectId obj = scene.AddObject(mesh, Transform.Identity, userData: 42);
+//       ObjectId obj = scene.AddObject(mesh, Transforms.Identity, userData: 42);
 //       scene.Commit();
 //       Hit hit = cursor.Pick(scene, new Vec3(0.9, 0.9, 0.0));
 //       if (hit.Kind != EntityKind.None) { /* hit.UserData == 42 */ }
@@ -198,8 +198,8 @@ namespace Pickcube
         }
     }
 
-    /// <summary>Column-major 4x4 affine transforms (PickcubeTransform).</summary>
-    public static class Transform
+    /// <summary>Column-major 4x4 affine transforms (PickcubeTransform). (Not "Transform": that would clash with UnityEngine.Transform.)</summary>
+    public static class Transforms
     {
         public static PickcubeTransform Identity { get { return Api.pickcube_transform_identity(); } }
 

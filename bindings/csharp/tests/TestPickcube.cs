@@ -184,17 +184,17 @@ static unsafe class TestPickcube
                 mWire = scene.AddMesh(ref d);
             }
             scene.RemoveMesh(mExtra);
-            ObjectId a = scene.AddObject(mCube, Transform.Identity, 101);
-            ObjectId b = scene.AddObject(mCube, Transform.Translation(3, 0, 0), 102);
-            ObjectId c = scene.AddObject(mQuad, Transform.Translation(0, 0, 2), 103);
-            ObjectId dd = scene.AddObject(mTri, Transform.FromRowMajor(Rows), 104);
+            ObjectId a = scene.AddObject(mCube, Transforms.Identity, 101);
+            ObjectId b = scene.AddObject(mCube, Transforms.Translation(3, 0, 0), 102);
+            ObjectId c = scene.AddObject(mQuad, Transforms.Translation(0, 0, 2), 103);
+            ObjectId dd = scene.AddObject(mTri, Transforms.FromRowMajor(Rows), 104);
             scene.SetMask(dd, 2);
-            ObjectId e = scene.AddObject(mWire, Transform.Translation(0, -3, 0), 105);
+            ObjectId e = scene.AddObject(mWire, Transforms.Translation(0, -3, 0), 105);
             scene.SetUserData(e, 1050);
             ObjectId f = scene.AddObject(mCube, 106);
             scene.RemoveObject(f);
             scene.Commit();
-            scene.SetTransform(b, Transform.Translation(3, 0, 0.25));
+            scene.SetTransform(b, Transforms.Translation(3, 0, 0.25));
             scene.Commit();
             o.Append("ids ").Append(mCube.Value).Append(' ').Append(mQuad.Value).Append(' ').Append(mTri.Value)
              .Append(' ').Append(mWire.Value).Append(' ').Append(a.Value).Append(' ').Append(b.Value)
