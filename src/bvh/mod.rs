@@ -5,11 +5,10 @@
 //! into leaf order ("direct layout"), so a leaf's `first_index .. first_index + prim_count`
 //! indexes our primitive arrays without obvhs's `primitive_indices` indirection.
 
-use std::time::Duration;
-
 use glam::{DVec3, Vec3, Vec3A};
 use obvhs::{
-    BvhBuildParams, aabb::Aabb, bvh2::Bvh2, cwbvh::builder::build_cwbvh, cwbvh::node::CwBvhNode,
+    BvhBuildParams, aabb::Aabb, bvh2::Bvh2, bvh2::reinsertion::ReinsertionOptimizer,
+    cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh, cwbvh::node::CwBvhNode, ploc::PlocBuilder,
 };
 
 use crate::mesh::Topology;
@@ -93,7 +92,18 @@ impl WideTree {
             .iter()
             .map(|b| Aabb::new(b.min - pad, b.max + pad))
             .collect();
-        let wide = build_cwbvh(&padded, params, &mut Duration::default());
+        // obvhs's `build_cwbvh` without its ray-octant child ordering (our traversals order
+        // children by distance) and without its debug-build validation pass.
+        let mut binary = PlocBuilder::with_capacity(padded.len()).build(
+            params.ploc_search_distance,
+            &padded,
+            (0..padded.len() as u32).collect::<Vec<_>>(),
+            params.sort_precision,
+            params.search_depth_threshold,
+        );
+        ReinsertionOptimizer::default().run(&mut binary, params.reinsertion_batch_ratio, None);
+        let wide = bvh2_to_cwbvh(&binary, params.max_prims_per_leaf.clamp(1, 3), false, false);
+        drop(binary);
         let mut nodes = wide.nodes;
         nodes.shrink_to_fit();
         (
