@@ -3,23 +3,34 @@
 //   - A CAD-like model by default (a plate with two round holes and a rib through it: planar
 //     faces, circular edges, straight edges that cross); any OBJ/OFF/STL/PLY file given on the
 //     command line instead (needs OpenMesh).
-//   - A snap toolbar toggled by number keys (1 endpoint, 2 midpoint, 3 centre, 4 angle,
-//     5 intersection, 6 perpendicular, 7 extension, 8 parallel, 9 near, 0 grid; L = lock, the
-//     master switch).
-//   - Markers per mode as in Draft: square endpoint, triangle midpoint, circle centre, cross
-//     intersection, perpendicular sign, diamond near; dotted guide lines for extension,
-//     parallel and perpendicular; a status line with the snap mode and the coordinates.
+//   - A snap toolbar toggled by keys (1 endpoint, 2 midpoint, 3 centre, 4 angle,
+//     5 intersection, 6 perpendicular, 7 extension, 8 parallel, 9 near, 0 grid, O ortho and
+//     polar, S special points; L = lock, the master switch).
+//   - Markers per mode as in Draft: square endpoint, triangle midpoint, circle centre, diamond
+//     angle, cross intersection, perpendicular sign, plus extension, "//" parallel, small
+//     diamond near, filled square special, square-and-plus ortho/polar; dotted guide lines for
+//     extension, parallel, perpendicular, ortho and polar, a dotted circle for centre and angle;
+//     a status line with the snap mode and the coordinates.
 //   - A polyline tool (Draft's Wire): click to add a point at the snapped position, ENTER or
-//     right click to finish.
+//     right click to finish. The last point is the snap's reference point (perpendicular,
+//     parallel, ortho and polar are measured from it, like Draft's "last point").
 //
-// Snapping itself is pickcube's snapping C ABI (pickcube_cursor_snap). This file only asks
-// pickcube and draws the answer; it never computes a snap itself. When the installed header
-// has no snapping ABI yet, the demo says so on screen and places points at the picked surface
-// point (a plain ray pick) instead.
+// Snapping itself is pickcube's snapping C ABI: every frame, pickcube_cursor_snap_ray() with
+// the mouse ray, a tolerance of SNAP_RADIUS_PX pixels (converted by pickcube at the cursor's
+// depth with the camera's view-projection and viewport, as Draft's snapRange), the last
+// polyline point as reference and a working plane (the plate's top, for grid snaps, apparent
+// intersections and rays that miss the model). This file only asks pickcube and draws the
+// answer; it never computes a snap itself. The holes' circles are passed as exact circles
+// (pickcube_cursor_set_edge_circles) and four datum points on the plate as special points
+// (pickcube_cursor_set_special_points), drawn as small lilac crosses.
 //
 // Scripted runs: freecad_snap [MESHFILE] --script FILE [--screenshot out.png] [--print]
 //                [--size WxH]. Script commands as in glfw_viewer (camera, mouse, click, drag,
 //                zoom, key, frame, print, screenshot) plus `finish` (end the polyline).
+//                --print writes one line per mouse move, click and print command:
+//                  EVENT -> snap MODE point X Y Z screen PX PY [guide line X0 Y0 Z0 X1 Y1 Z1 |
+//                           guide circle CX CY CZ NX NY NZ R]
+//                or `EVENT -> snap none`.
 #include <pickcube.h>
 
 #include "demo_support.h"
@@ -40,7 +51,8 @@
 namespace {
 
 constexpr unsigned COLOR_MARKER = 0xFF6A00;  // snap marker (unique colour: tests look for it)
-constexpr unsigned COLOR_GUIDE = 0xFFFF80;   // dotted guide lines
+constexpr unsigned COLOR_GUIDE = 0xFFFF80;   // dotted guide lines and circles
+constexpr unsigned COLOR_SPECIAL = 0xC080FF; // the special points, always shown
 constexpr unsigned COLOR_PRESELECT = 0x00FFFF;
 constexpr unsigned COLOR_WIRE = 0xFFFFFF;
 
@@ -63,6 +75,10 @@ struct Model {
     std::vector<uint32_t> vertices;                       // explicit vertices (may be empty)
     bool explicit_topology = false;
     unsigned color = 0x8CA0C0;
+    // Snapping extras, in mesh coordinates: exact circles of edges known to be circles (a
+    // B-rep would have them), and special points (Draft's object SnapPoints).
+    std::vector<PickcubeEdgeCircle> circles;
+    std::vector<PickcubeVec3d> special_points;
 
     uint32_t add(double x, double y, double z) {
         positions.insert(positions.end(), {float(x), float(y), float(z)});
@@ -158,52 +174,101 @@ Model make_plate() {
         for (int level = 0; level < 2; level++) {
             std::vector<uint32_t> loop = ring[h][level];
             loop.push_back(loop.front());  // a closed loop repeats its first index
+            // The polygon's vertices lie on the true circle: give pickcube the exact circle.
+            PickcubeEdgeCircle circle{};
+            circle.edge = uint32_t(m.edge_count());
+            circle.centre = {hole_x[h], hole_y, level ? Z : 0};
+            circle.normal = {0, 0, 1};
+            circle.radius = R;
+            m.circles.push_back(circle);
             m.polyline(loop);
         }
     m.vertices.assign(c, c + 8);
+    // Four datum points on the top face (as a part's mounting marks): special snap points.
+    m.special_points = {{0.5, 0.5, Z}, {5.5, 0.5, Z}, {0.5, 3.5, Z}, {5.5, 3.5, Z}};
     return m;
 }
 
 // ---- snap modes as shown in the toolbar ---------------------------------------------------
 
-enum class Marker { Square, Triangle, Circle, Diamond, Cross, Perpendicular, Grid };
+// Snap radius in pixels (Draft's snapRange default is 8 px).
+constexpr double SNAP_RADIUS_PX = 8;
+
+enum class Marker { Square, Triangle, Circle, Diamond, Cross, Perpendicular, Plus, Parallel, Near,
+                    Grid, Special, Ortho };
+
+// What the demo shows for each mode pickcube can return. The --print names have no spaces.
+struct ModeInfo {
+    uint32_t flag;     // one PICKCUBE_SNAP_* flag
+    const char *name;  // status line and --print
+    Marker marker;
+};
+
+const ModeInfo MODES[] = {
+    {PICKCUBE_SNAP_ENDPOINT, "endpoint", Marker::Square},
+    {PICKCUBE_SNAP_MIDPOINT, "midpoint", Marker::Triangle},
+    {PICKCUBE_SNAP_CENTER, "center", Marker::Circle},
+    {PICKCUBE_SNAP_ANGLE, "angle", Marker::Diamond},
+    {PICKCUBE_SNAP_INTERSECTION, "intersection", Marker::Cross},
+    {PICKCUBE_SNAP_PERPENDICULAR, "perpendicular", Marker::Perpendicular},
+    {PICKCUBE_SNAP_EXTENSION, "extension", Marker::Plus},
+    {PICKCUBE_SNAP_PARALLEL, "parallel", Marker::Parallel},
+    {PICKCUBE_SNAP_NEAR_EDGE, "near-edge", Marker::Near},
+    {PICKCUBE_SNAP_NEAR_FACE, "near-face", Marker::Near},
+    {PICKCUBE_SNAP_GRID, "grid", Marker::Grid},
+    {PICKCUBE_SNAP_SPECIAL, "special", Marker::Special},
+    {PICKCUBE_SNAP_ORTHO, "ortho", Marker::Ortho},
+    {PICKCUBE_SNAP_POLAR, "polar", Marker::Ortho},
+};
+
+const ModeInfo *mode_info(uint32_t flag) {
+    for (const ModeInfo &m : MODES)
+        if (m.flag == flag) return &m;
+    return nullptr;
+}
 
 struct ToolbarButton {
-    int key;            // GLFW key code of the number key
+    int key;            // GLFW key code
     const char *label;  // toolbar text
-    const char *name;   // status line / --print name
-    Marker marker;
+    uint32_t flags;     // PICKCUBE_SNAP_* flags it enables
     bool on;
 };
 
-// The order follows FreeCAD's toolbar; the flags are pickcube's snap modes once the snapping
-// ABI is wired in (see query_snap()).
+// The order follows FreeCAD's snap toolbar; each button enables pickcube snap modes.
 std::vector<ToolbarButton> make_toolbar() {
     return {
-        {GLFW_KEY_1, "1 END", "endpoint", Marker::Square, true},
-        {GLFW_KEY_2, "2 MID", "midpoint", Marker::Triangle, true},
-        {GLFW_KEY_3, "3 CEN", "center", Marker::Circle, true},
-        {GLFW_KEY_4, "4 ANG", "angle", Marker::Diamond, false},
-        {GLFW_KEY_5, "5 INT", "intersection", Marker::Cross, true},
-        {GLFW_KEY_6, "6 PERP", "perpendicular", Marker::Perpendicular, true},
-        {GLFW_KEY_7, "7 EXT", "extension", Marker::Cross, true},
-        {GLFW_KEY_8, "8 PAR", "parallel", Marker::Cross, false},
-        {GLFW_KEY_9, "9 NEAR", "near", Marker::Diamond, true},
-        {GLFW_KEY_0, "0 GRID", "grid", Marker::Grid, false},
+        {GLFW_KEY_1, "1 END", PICKCUBE_SNAP_ENDPOINT, true},
+        {GLFW_KEY_2, "2 MID", PICKCUBE_SNAP_MIDPOINT, true},
+        {GLFW_KEY_3, "3 CEN", PICKCUBE_SNAP_CENTER, true},
+        {GLFW_KEY_4, "4 ANG", PICKCUBE_SNAP_ANGLE, false},
+        {GLFW_KEY_5, "5 INT", PICKCUBE_SNAP_INTERSECTION, true},
+        {GLFW_KEY_6, "6 PERP", PICKCUBE_SNAP_PERPENDICULAR, true},
+        {GLFW_KEY_7, "7 EXT", PICKCUBE_SNAP_EXTENSION, true},
+        {GLFW_KEY_8, "8 PAR", PICKCUBE_SNAP_PARALLEL, false},
+        {GLFW_KEY_9, "9 NEAR", PICKCUBE_SNAP_NEAR_EDGE | PICKCUBE_SNAP_NEAR_FACE, true},
+        {GLFW_KEY_0, "0 GRID", PICKCUBE_SNAP_GRID, false},
+        {GLFW_KEY_O, "O ORT", PICKCUBE_SNAP_ORTHO | PICKCUBE_SNAP_POLAR, false},
+        {GLFW_KEY_S, "S SPC", PICKCUBE_SNAP_SPECIAL, true},
     };
 }
 
+Vec3 vec(const PickcubeVec3d &v) { return {v.x, v.y, v.z}; }
+
 struct SnapResult {
     bool valid = false;
-    int button = -1;  // toolbar index of the winning mode
+    const ModeInfo *mode = nullptr;  // the winning mode
+    uint32_t index = 0;              // PickcubeSnap::index
     Vec3 point{};
-    bool has_guide = false;
-    Vec3 guide_from{}, guide_to{};
+    uint32_t guide = PICKCUBE_SNAP_GUIDE_NONE;
+    Vec3 guide_from{}, guide_to{};        // line guide
+    Vec3 guide_centre{}, guide_normal{};  // circle guide
+    double guide_radius = 0;
 };
 
 struct Object {
     Model model;
     PickcubeTransform transform;
+    PickcubeMeshId mesh = 0;
     PickcubeObjectId id = 0;
 };
 
@@ -226,6 +291,9 @@ struct Demo {
     int drag_button = 0;
     double drag_x = 0, drag_y = 0;
     std::string model_name = "built-in plate";
+    // Working plane (Draft's working plane): z = plane_z, u = +x, grid spacing `grid`.
+    double plane_z = 1, grid = 0.5;
+    std::vector<Vec3> special_points;  // world positions, drawn always
 
     // ---- queries --------------------------------------------------------------------------
 
@@ -243,17 +311,89 @@ struct Demo {
         return out.kind != PICKCUBE_ENTITY_NONE;
     }
 
-    // The snap at the mouse, from pickcube's snapping C ABI. Returns an invalid result when
-    // snapping is off or the library has no snapping ABI.
-    SnapResult query_snap() {
-        SnapResult r;
-        if (!lock || !mouse_inside) return r;
-        // The installed pickcube.h has no pickcube_cursor_snap yet: no snap is computed here
-        // (the demo never imitates the library). See snap_available().
-        return r;
+    uint32_t enabled_modes() const {
+        uint32_t modes = 0;
+        if (lock)
+            for (const ToolbarButton &b : toolbar)
+                if (b.on) modes |= b.flags;
+        return modes;
     }
 
-    static bool snap_available() { return false; }
+    // The snap at the mouse, from pickcube's snapping C ABI. Invalid when snapping is off
+    // (lock or every mode off) or nothing is within the snap radius.
+    SnapResult query_snap() {
+        SnapResult r;
+        uint32_t modes = enabled_modes();
+        if (!mouse_inside || modes == 0) return r;
+        PickcubeSnapDesc desc = pickcube_snap_desc_default();
+        desc.modes = modes;
+        // Pixel tolerance: pickcube converts it to world units at the cursor's depth.
+        desc.tolerance = SNAP_RADIUS_PX;
+        desc.tolerance_unit = PICKCUBE_TOLERANCE_PIXELS;
+        desc.has_camera = 1;
+        double view[16], projection[16];
+        ds_camera_view(&camera, view);
+        ds_camera_projection(&camera, projection);
+        ds_mat4_mul(projection, view, desc.view_projection);  // column-major, as OpenGL
+        desc.viewport[0] = camera.width;
+        desc.viewport[1] = camera.height;
+        // Draft's "last point": perpendicular, parallel, ortho and polar start from it.
+        if (!wire.empty()) {
+            desc.has_reference = 1;
+            desc.reference = {wire.back()[0], wire.back()[1], wire.back()[2]};
+        }
+        // The working plane: grid nodes, apparent intersections, and where a ray that misses
+        // the model places the cursor.
+        desc.has_working_plane = 1;
+        desc.plane_origin = {0, 0, plane_z};
+        desc.plane_normal = {0, 0, 1};
+        desc.plane_u_axis = {1, 0, 0};
+        desc.grid_spacing[0] = desc.grid_spacing[1] = grid;
+        desc.polar_step_degrees = 45;  // Draft's polarAngles 90, 45
+
+        double o[3], d[3];
+        ds_camera_ray(&camera, mouse_x, mouse_y, o, d);
+        PickcubeRay ray{{o[0], o[1], o[2]}, {d[0], d[1], d[2]}, INFINITY};
+        PickcubeSnap snap;
+        PickcubeStatus st = pickcube_cursor_snap_ray(cursor, scene, &ray, &desc, &snap);
+        if (st != PICKCUBE_OK) {
+            std::fprintf(stderr, "freecad_snap: pickcube_cursor_snap_ray failed: %s: %s\n",
+                         pickcube_status_string(st), pickcube_last_error_message());
+            return r;
+        }
+        // Draft also snaps on the working plane: when the ray's snap is only "near" (or
+        // nothing), for example over a hole whose far wall the ray meets, ask pickcube again
+        // at the point where the ray crosses the working plane and keep a precise answer.
+        const uint32_t near = PICKCUBE_SNAP_NEAR_EDGE | PICKCUBE_SNAP_NEAR_FACE;
+        if ((snap.mode == PICKCUBE_SNAP_NONE || (snap.mode & near)) && std::fabs(d[2]) > 1e-9) {
+            double t = (plane_z - o[2]) / d[2];
+            PickcubeVec3d q = {o[0] + t * d[0], o[1] + t * d[1], plane_z};
+            bool same = snap.mode != PICKCUBE_SNAP_NONE && std::fabs(snap.cursor.z - plane_z) < 1e-9;
+            PickcubeSnap on_plane;
+            if (t > 0 && !same) {
+                st = pickcube_cursor_snap(cursor, scene, q, &desc, &on_plane);
+                if (st != PICKCUBE_OK) {
+                    std::fprintf(stderr, "freecad_snap: pickcube_cursor_snap failed: %s: %s\n",
+                                 pickcube_status_string(st), pickcube_last_error_message());
+                } else if (on_plane.mode != PICKCUBE_SNAP_NONE && !(on_plane.mode & near)) {
+                    snap = on_plane;
+                }
+            }
+        }
+        if (snap.mode == PICKCUBE_SNAP_NONE) return r;
+        r.mode = mode_info(snap.mode);
+        if (!r.mode) return r;  // a mode this demo does not know (newer library)
+        r.valid = true;
+        r.index = snap.index;
+        r.point = vec(snap.point);
+        r.guide = snap.guide_kind;
+        r.guide_from = vec(snap.guide_from);
+        r.guide_to = vec(snap.guide_to);
+        r.guide_centre = vec(snap.guide_centre);
+        r.guide_normal = vec(snap.guide_normal);
+        r.guide_radius = snap.guide_radius;
+        return r;
+    }
 
     void update() {
         hover = PickcubeHit{};
@@ -282,19 +422,22 @@ struct Demo {
     }
 
     std::string describe() const {
-        char buf[256];
-        if (snap.valid) {
-            double px = -1, py = -1;
-            ds_camera_project(&camera, snap.point.data(), &px, &py);
-            std::snprintf(buf, sizeof buf, "snap %s point %.4f %.4f %.4f screen %.1f %.1f",
-                          toolbar[snap.button].name, tidy(snap.point[0]), tidy(snap.point[1]),
-                          tidy(snap.point[2]), px, py);
-        } else if (!snap_available()) {
-            std::snprintf(buf, sizeof buf, "snap unavailable (no pickcube_cursor_snap in this "
-                                           "pickcube build)");
-        } else {
-            std::snprintf(buf, sizeof buf, "snap none");
-        }
+        if (!snap.valid) return "snap none";
+        char buf[512];
+        double px = -1, py = -1;
+        ds_camera_project(&camera, snap.point.data(), &px, &py);
+        int n = std::snprintf(buf, sizeof buf, "snap %s point %.4f %.4f %.4f screen %.1f %.1f",
+                              snap.mode->name, tidy(snap.point[0]), tidy(snap.point[1]),
+                              tidy(snap.point[2]), px, py);
+        const Vec3 &a = snap.guide_from, &b = snap.guide_to, &c = snap.guide_centre,
+                   &nn = snap.guide_normal;
+        if (snap.guide == PICKCUBE_SNAP_GUIDE_LINE)
+            std::snprintf(buf + n, sizeof buf - n, " guide line %.4f %.4f %.4f %.4f %.4f %.4f",
+                          tidy(a[0]), tidy(a[1]), tidy(a[2]), tidy(b[0]), tidy(b[1]), tidy(b[2]));
+        else if (snap.guide == PICKCUBE_SNAP_GUIDE_CIRCLE)
+            std::snprintf(buf + n, sizeof buf - n, " guide circle %.4f %.4f %.4f %.4f %.4f %.4f %.4f",
+                          tidy(c[0]), tidy(c[1]), tidy(c[2]), tidy(nn[0]), tidy(nn[1]), tidy(nn[2]),
+                          tidy(snap.guide_radius));
         return buf;
     }
 
@@ -346,7 +489,37 @@ struct Demo {
         case Marker::Diamond: ds_marker_diamond(x, y, 8, 2.5); break;
         case Marker::Cross: ds_marker_cross(x, y, 7, 2.5); break;
         case Marker::Perpendicular: ds_marker_perpendicular(x, y, 8, 2.5); break;
+        case Marker::Plus: ds_marker_plus(x, y, 8, 2.5); break;
+        case Marker::Parallel: ds_marker_parallel(x, y, 7, 2.5); break;
+        case Marker::Near: ds_marker_diamond(x, y, 5, 2); break;
         case Marker::Grid: ds_marker_cross(x, y, 5, 1.5); ds_marker_square(x, y, 5, 1.5); break;
+        case Marker::Special: ds_marker_filled_square(x, y, 5); break;
+        case Marker::Ortho: ds_marker_plus(x, y, 9, 2); ds_marker_square(x, y, 4.5, 2); break;
+        }
+    }
+
+    // A dotted circle guide: every other chord of a 72-gon, projected.
+    void draw_circle_guide(const Vec3 &c, const Vec3 &n, double radius) {
+        // Two unit vectors spanning the circle's plane.
+        Vec3 a = std::fabs(n[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+        Vec3 e1 = {n[1] * a[2] - n[2] * a[1], n[2] * a[0] - n[0] * a[2], n[0] * a[1] - n[1] * a[0]};
+        double l = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+        if (l <= 0) return;
+        for (double &v : e1) v /= l;
+        Vec3 e2 = {n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]};
+        const int N = 72;
+        auto at = [&](int k) {
+            double t = 2 * M_PI * k / N;
+            Vec3 p;
+            for (int i = 0; i < 3; i++) p[i] = c[i] + radius * (std::cos(t) * e1[i] + std::sin(t) * e2[i]);
+            return p;
+        };
+        ds_color(COLOR_GUIDE);
+        for (int k = 0; k < N; k += 2) {
+            double ax, ay, bx, by;
+            Vec3 p = at(k), q = at(k + 1);
+            if (ds_camera_project(&camera, p.data(), &ax, &ay) && ds_camera_project(&camera, q.data(), &bx, &by))
+                ds_line(ax, ay, bx, by, 1.5);
         }
     }
 
@@ -398,26 +571,35 @@ struct Demo {
                 ds_fill_rect(x - 1.5, y - 1.5, 3, 3);
             }
         }
-        // The snap: guide line, then marker.
+        // Special points: always shown (small lilac crosses).
+        ds_color(COLOR_SPECIAL);
+        for (const Vec3 &p : special_points) {
+            double x, y;
+            if (project(p, x, y)) ds_marker_cross(x, y, 3.5, 1.5);
+        }
+        // The snap: guide (dotted line or circle), then the marker of the winning mode.
         if (snap.valid) {
             double ax, ay, bx, by, x, y;
-            if (snap.has_guide && project(snap.guide_from, ax, ay) && project(snap.guide_to, bx, by)) {
+            if (snap.guide == PICKCUBE_SNAP_GUIDE_LINE && project(snap.guide_from, ax, ay) &&
+                project(snap.guide_to, bx, by)) {
                 ds_color(COLOR_GUIDE);
                 ds_dotted_line(ax, ay, bx, by, 1.5, 5);
+            } else if (snap.guide == PICKCUBE_SNAP_GUIDE_CIRCLE) {
+                draw_circle_guide(snap.guide_centre, snap.guide_normal, snap.guide_radius);
             }
-            if (project(snap.point, x, y)) draw_marker(toolbar[snap.button].marker, x, y);
+            if (project(snap.point, x, y)) draw_marker(snap.mode->marker, x, y);
         }
         // Toolbar.
         ds_color(0x000000);
         ds_fill_rect(0, 0, w, 34);
         double x = 8;
         for (const ToolbarButton &b : toolbar) {
-            double bw = ds_text_width(b.label, 2) + 12;
+            double bw = ds_text_width(b.label, 2) + 8;
             ds_color(b.on && lock ? 0x3C78D8 : 0x404040);
             ds_fill_rect(x, 4, bw, 26);
             ds_color(b.on && lock ? 0xFFFFFF : 0x909090);
-            ds_text(x + 6, 10, 2, b.label);
-            x += bw + 4;
+            ds_text(x + 4, 10, 2, b.label);
+            x += bw + 3;
         }
         ds_color(lock ? 0x3CA03C : 0xA03C3C);
         ds_fill_rect(x + 8, 4, 90, 26);
@@ -431,13 +613,12 @@ struct Demo {
         Vec3 p;
         if (placement(p))
             std::snprintf(line, sizeof line, "%s   X %.3f  Y %.3f  Z %.3f",
-                          snap.valid ? toolbar[snap.button].name : "no snap", p[0], p[1], p[2]);
+                          snap.valid ? snap.mode->name : "no snap", p[0], p[1], p[2]);
         else
             std::snprintf(line, sizeof line, "no snap");
         ds_text(8, h - 46, 2, line);
-        std::snprintf(line, sizeof line, "%s   WIRE %zu POINTS   %s", model_name.c_str(), wire.size(),
-                      snap_available() ? "CLICK ADD POINT, ENTER FINISH, 0-9 SNAP MODES, L LOCK"
-                                       : "NO SNAPPING ABI IN THIS PICKCUBE BUILD: POINTS ON THE PICKED SURFACE");
+        std::snprintf(line, sizeof line, "%s   WIRE %zu POINTS   CLICK: ADD POINT  ENTER: FINISH  L: LOCK",
+                      model_name.c_str(), wire.size());
         ds_color(0xC0C0C0);
         ds_text(8, h - 24, 2, line);
         ds_end_overlay();
@@ -544,9 +725,9 @@ int run_script(Demo &d, const char *path, const char *screenshot) {
             d.mouse_inside = true;
             if (cmd == "click") {
                 d.click();
-            } else if (d.print) {
-                d.update();
-                std::printf("mouse %s %s -> %s\n", s.argv[1], s.argv[2], d.describe().c_str());
+            } else {
+                d.update();  // a mouse move snaps (and feeds pickcube's hover history)
+                if (d.print) std::printf("mouse %s %s -> %s\n", s.argv[1], s.argv[2], d.describe().c_str());
             }
         } else if (cmd == "drag" && n == 3) {
             if (std::strcmp(s.argv[1], "left") == 0) ds_camera_orbit(&d.camera, a[1], a[2]);
@@ -614,9 +795,8 @@ void add_object(Demo &d, Model model, PickcubeTransform transform) {
         desc.vertex_count = m.vertices.size();
         desc.closed_mode = PICKCUBE_CLOSED_MODE_CLOSED;
     }
-    PickcubeMeshId mesh = 0;
-    check(pickcube_scene_add_mesh(d.scene, &desc, &mesh), "pickcube_scene_add_mesh");
-    check(pickcube_scene_add_object(d.scene, mesh, &o.transform, d.objects.size(), &o.id),
+    check(pickcube_scene_add_mesh(d.scene, &desc, &o.mesh), "pickcube_scene_add_mesh");
+    check(pickcube_scene_add_object(d.scene, o.mesh, &o.transform, d.objects.size(), &o.id),
           "pickcube_scene_add_object");
     d.objects.push_back(std::move(o));
 }
@@ -669,6 +849,9 @@ int main(int argc, char **argv) {
         extent = std::sqrt(double(hi[0] - lo[0]) * (hi[0] - lo[0]) + double(hi[1] - lo[1]) * (hi[1] - lo[1]) +
                            double(hi[2] - lo[2]) * (hi[2] - lo[2]));
         for (int k = 0; k < 3; k++) d.camera.target[k] = 0.5 * (lo[k] + hi[k]);
+        // Working plane at the model's top, grid a round step of about a twentieth of it.
+        d.plane_z = hi[2];
+        d.grid = extent > 0 ? std::pow(10.0, std::floor(std::log10(extent / 20))) : 1;
 #else
         std::fprintf(stderr, "freecad_snap: built without OpenMesh; mesh files are not supported\n");
         return 1;
@@ -686,6 +869,25 @@ int main(int argc, char **argv) {
     PickcubeCursorDesc cd = pickcube_cursor_desc_default();
     cd.pick_distance = 0.01 * extent;
     check(pickcube_cursor_create(&cd, &d.cursor), "pickcube_cursor_create");
+    // Snapping extras belong to the cursor: exact circles per mesh, special points per object.
+    for (const Object &o : d.objects) {
+        const Model &m = o.model;
+        if (!m.circles.empty())
+            check(pickcube_cursor_set_edge_circles(d.cursor, o.mesh, m.circles.data(), m.circles.size()),
+                  "pickcube_cursor_set_edge_circles");
+        if (!m.special_points.empty()) {
+            check(pickcube_cursor_set_special_points(d.cursor, o.id, m.special_points.data(),
+                                                     m.special_points.size()),
+                  "pickcube_cursor_set_special_points");
+            for (const PickcubeVec3d &p : m.special_points) {
+                Vec3 w;
+                for (int r = 0; r < 3; r++)
+                    w[r] = o.transform.m[r] * p.x + o.transform.m[4 + r] * p.y + o.transform.m[8 + r] * p.z +
+                           o.transform.m[12 + r];
+                d.special_points.push_back(w);
+            }
+        }
+    }
 
     glfwSetErrorCallback(on_error);
     if (!glfwInit()) return 1;

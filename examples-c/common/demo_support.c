@@ -375,6 +375,16 @@ void ds_marker_diamond(double x, double y, double r, double w) {
     ds_line(x - r, y, x, y - r, w);
 }
 
+void ds_marker_plus(double x, double y, double r, double w) {
+    ds_line(x - r, y, x + r, y, w);
+    ds_line(x, y - r, x, y + r, w);
+}
+
+void ds_marker_parallel(double x, double y, double r, double w) {
+    ds_line(x - 0.9 * r, y + r, x - 0.1 * r, y - r, w);
+    ds_line(x + 0.1 * r, y + r, x + 0.9 * r, y - r, w);
+}
+
 void ds_marker_perpendicular(double x, double y, double r, double w) {
     /* The perpendicular sign: a base line with an upright at its middle, plus the
      * right-angle box. */

@@ -71,6 +71,8 @@ void ds_marker_circle(double x, double y, double r, double width);
 void ds_marker_cross(double x, double y, double r, double width);
 void ds_marker_diamond(double x, double y, double r, double width);
 void ds_marker_perpendicular(double x, double y, double r, double width);
+void ds_marker_plus(double x, double y, double r, double width);     /* "+" */
+void ds_marker_parallel(double x, double y, double r, double width); /* "//" */
 
 /* ---- PNG ------------------------------------------------------------------------------ */
 
