@@ -1449,8 +1449,8 @@ namespace Pickcube.Native
         /// `scene`, `desc` or `out`), `PICKCUBE_ERROR_INVALID_ARGUMENT` (NaN, infinite or too large
         /// position, limit 1e15; any invalid field of `desc`: unknown mode bits, a priority entry
         /// that is not a single mode flag or repeats one, NaN or negative tolerance, pixel tolerance
-        /// without a camera, a singular or non-finite camera, a cursor behind the camera, a booleans
-        /// not 0 or 1, ...; `desc-&gt;struct_size` 0 or unknown), `PICKCUBE_ERROR_UNSUPPORTED`
+        /// without a camera, a singular or non-finite camera, a cursor behind the camera, a boolean
+        /// field not 0 or 1, ...; `desc-&gt;struct_size` 0 or unknown), `PICKCUBE_ERROR_UNSUPPORTED`
         /// (`desc-&gt;struct_size` larger than this library knows), `PICKCUBE_ERROR_INVALID_HANDLE`,
         /// `PICKCUBE_ERROR_BUSY`.
         ///

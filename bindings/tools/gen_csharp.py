@@ -72,6 +72,7 @@ class Header:
         self.alias_docs = {}
         self.structs = []  # (name, doc, [(ctype, name, count or None, doc)])
         self.functions = []  # (ret ctype, name, [(ctype, name)], doc)
+        self.skipped = []  # (line, name) of #defines outside the PICKCUBE_ prefix
 
 
 def strip_doc(comment):
@@ -133,7 +134,11 @@ def parse(text):
             continue
         if s.startswith("#"):
             m = re.match(r"#define\s+(\w+)\s+(.+)$", s)
-            if m and m.group(1) != "PICKCUBE_H":
+            if m and m.group(1) != "PICKCUBE_H" and not m.group(1).startswith("PICKCUBE_"):
+                # Not part of the C interface (its constants are PICKCUBE_*, DESIGN.md 3):
+                # e.g. a Rust constant cbindgen picked up. Skipped, and said so.
+                h.skipped.append((i + 1, m.group(1)))
+            elif m and m.group(1) != "PICKCUBE_H":
                 h.defines.append((m.group(1), m.group(2).strip(), doc))
             elif s.startswith("#include") or s.startswith("#if") or s.startswith("#endif") \
                     or s.startswith("#define PICKCUBE_H") or s.startswith("#else"):
@@ -443,6 +448,9 @@ def main():
     except HeaderError as e:
         print("gen_csharp.py: %s: %s" % (args.header, e), file=sys.stderr)
         return 2
+    for line, name in h.skipped:
+        print("gen_csharp.py: note: %s:%d: #define %s skipped (not PICKCUBE_*, not part of the "
+              "C interface)" % (os.path.relpath(args.header, ROOT), line, name), file=sys.stderr)
     if args.check:
         try:
             with open(args.out, encoding="utf-8") as f:
