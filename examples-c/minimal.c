@@ -10,9 +10,10 @@
  *   6. pick at a point: vertex beats edge beats face
  *   7. ray pick (desktop mouse picking)
  *   8. pick-all (every entity in the pick cube, best first; two-call idiom)
- *   9. read an error: a deliberately bad call, its status and its message
- *  10. move an object, commit, pick again, and read the cursor statistics
- *  11. release everything
+ *   9. snap: where a CAD cursor should go (endpoint or midpoint within a tolerance)
+ *  10. read an error: a deliberately bad call, its status and its message
+ *  11. move an object, commit, pick again, and read the cursor statistics
+ *  12. release everything
  *
  * Build (after scripts/install.sh PREFIX):
  *   cc -std=c99 -Wall -Wextra minimal.c $(pkg-config --cflags --libs pickcube) -lm
@@ -45,6 +46,10 @@ static const char *kind_name(uint32_t kind) {
     default: return "none";
     }
 }
+
+/* Coordinates for printing with 3 decimals. Results are exact up to double rounding, so a
+ * coordinate that is 0 may come back as -1.7e-17, which printf shows as "-0.000". */
+static double shown(double v) { return fabs(v) < 5e-4 ? 0.0 : v; }
 
 static void print_hit(const char *label, const PickcubeHit *hit) {
     if (hit->kind == PICKCUBE_ENTITY_NONE) {
@@ -162,14 +167,41 @@ int main(void) {
     for (size_t i = 0; i < count; i++) print_hit("  ", &hits[i]);
     free(hits);
 
-    /* ---- 9. Errors: a bad call changes nothing and explains itself. ------------------- */
+    /* ---- 9. Snap: the point a CAD cursor jumps to (FreeCAD Draft-style modes). -------- */
+    /* A snap description says which modes are on (PICKCUBE_SNAP_* flags), the tolerance
+     * (world units here; pixels with a camera), and optionally a reference point (the last
+     * point of a drawing command) and a working plane. With the default priority an
+     * endpoint beats a midpoint; a "near" snap never beats a precise one. */
+    PickcubeSnapDesc snap_desc = pickcube_snap_desc_default();
+    snap_desc.modes = PICKCUBE_SNAP_ENDPOINT | PICKCUBE_SNAP_MIDPOINT;
+    snap_desc.tolerance = 0.1;                           /* world units (the default unit) */
+    PickcubeVec3d near_middle = {0.53, 0.02, 1.02};      /* near the top front edge's middle */
+    PickcubeSnap snap;
+    check(pickcube_cursor_snap(cursor, scene, near_middle, &snap_desc, &snap),
+          "pickcube_cursor_snap");
+    if (snap.mode == PICKCUBE_SNAP_NONE) {
+        printf("snap       nothing within the tolerance\n");
+    } else {
+        /* The corners are 0.53 away, beyond the tolerance: the edge's midpoint wins. `hits`
+         * says which entities the snap came from (here the edge). */
+        printf("snap       %s at (%.3f, %.3f, %.3f), distance %.4f, from %s element %u of "
+               "object user_data %llu\n",
+               snap.mode == PICKCUBE_SNAP_ENDPOINT ? "endpoint" : "midpoint",
+               shown(snap.point.x), shown(snap.point.y), shown(snap.point.z),
+               snap.distance,
+               snap.hit_count ? kind_name(snap.hits[0].kind) : "none",
+               snap.hit_count ? snap.hits[0].element : 0,
+               (unsigned long long)(snap.hit_count ? snap.hits[0].user_data : 0));
+    }
+
+    /* ---- 10. Errors: a bad call changes nothing and explains itself. ------------------ */
     PickcubeVec3d bad = {NAN, 0.0, 0.0};
     PickcubeStatus status = pickcube_cursor_pick(cursor, scene, bad, &hit);
     printf("bad call   status %s, message: %s\n", pickcube_status_string(status),
            pickcube_last_error_message());
     if (status != PICKCUBE_ERROR_INVALID_ARGUMENT) return 1; /* it must be rejected */
 
-    /* ---- 10. Dynamic objects: moving one only updates its box; commit to publish. ----- */
+    /* ---- 11. Dynamic objects: moving one only updates its box; commit to publish. ----- */
     moved.m[12] = 0.0;
     moved.m[13] = 0.0;
     moved.m[14] = 2.0; /* the far cube now sits on top of the near one, z in [2, 3] */
@@ -182,7 +214,7 @@ int main(void) {
 
     /* The cursor counts its work: picks, coherence-cache hits (picks answered without an
      * exact recomputation because the cursor stayed in its neutral zone), exact primitive
-     * tests and tree nodes visited. */
+     * tests and tree nodes visited. Snaps count as picks. */
     PickcubeCursorStats stats;
     check(pickcube_cursor_stats(cursor, &stats), "pickcube_cursor_stats");
     printf("stats      picks %llu, cache hits %llu, exact computations %llu, nodes %llu\n",
@@ -190,7 +222,7 @@ int main(void) {
            (unsigned long long)stats.exact_computations,
            (unsigned long long)stats.nodes_visited);
 
-    /* ---- 11. Release: handles are the only memory the library hands out. -------------- */
+    /* ---- 12. Release: handles are the only memory the library hands out. -------------- */
     pickcube_cursor_release(cursor);
     pickcube_scene_release(scene); /* frees its meshes and objects too */
     return 0;

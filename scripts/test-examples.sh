@@ -9,8 +9,14 @@
 #                   tests/examples/viewer/*.expected, and in the screenshots the highlight of the
 #                   expected pick (magenta vertex square, cyan edge, yellow face) is drawn at the
 #                   pixel where an independent projection of the picked point lands
-#   freecad_snap    scripted run under Xvfb: runs, writes its screenshot, prints one line per
-#                   event (the snapping checks join once the snapping C ABI is wired in)
+#   freecad_snap    scripted runs under Xvfb on the built-in plate (tests/examples/snap/*.script):
+#                   the --print lines have the expected snap modes, points and guides
+#                   (*.expected, within a tolerance), and in the screenshots the marker of the
+#                   expected mode (square endpoint, triangle midpoint, circle centre, cross
+#                   intersection, plus extension, perpendicular sign) is drawn where an
+#                   independent projection of the expected point lands, with the dotted guide
+#                   line or circle where the expected guide projects; plus the plumbing run
+#                   (toolbar keys, lock off: no marker)
 #
 # Usage: scripts/test-examples.sh [--no-build]   (--no-build: use the installed build/prefix)
 # Prints "N passed, M failed" last; exits non-zero when anything failed.
@@ -52,7 +58,7 @@ fail() { FAILED=$((FAILED + 1)); echo "FAIL $1"; [ -n "${2:-}" ] && echo "$2" | 
 if "$BUILD/minimal" >"$OUT/minimal.txt" 2>&1; then
     d=$(diff <(grep -v '^stats' "$OUT/minimal.txt") "$TESTS/minimal.expected")
     [ -z "$d" ] && pass "minimal: output" || fail "minimal: output" "$d"
-    grep -q '^stats      picks 9, ' "$OUT/minimal.txt" && pass "minimal: statistics line" ||
+    grep -q '^stats      picks 10, ' "$OUT/minimal.txt" && pass "minimal: statistics line" ||
         fail "minimal: statistics line" "$(grep '^stats' "$OUT/minimal.txt")"
 else
     fail "minimal: exit status" "$(cat "$OUT/minimal.txt")"
@@ -90,6 +96,13 @@ CAMERA="-60,30,7,0,0,0.5,45"
 W=1024
 H=640
 proj() { $CHECK project "$CAMERA" $W $H "$@"; }
+# Screenshot checks (tests/examples/png_check.py).
+shot() { # label, check args...
+    local label=$1
+    shift
+    local msg
+    if msg=$($CHECK "$@" 2>&1); then pass "$label"; else fail "$label" "$msg"; fi
+}
 
 run_viewer() { # name -> OUT/viewer_name.png, OUT/viewer_name.txt
     "${XVFB[@]}" "$BUILD/glfw_viewer" --script "$TESTS/viewer/$1.script" \
@@ -111,12 +124,6 @@ if [ -x "$BUILD/glfw_viewer" ]; then
         fi
     done
     # Screenshots: the highlight sits where the picked point projects.
-    shot() { # label, check args...
-        local label=$1
-        shift
-        local msg
-        if msg=$($CHECK "$@" 2>&1); then pass "$label"; else fail "$label" "$msg"; fi
-    }
     shot "glfw_viewer vertex: magenta square on corner (0.5, 0.5, 1)" \
         marker "$OUT/viewer_vertex.png" FF00FF $(proj 0.5 0.5 1) 1.5 100
     shot "glfw_viewer vertex: no edge or face highlight" absent "$OUT/viewer_vertex.png" 00FFFF
@@ -137,7 +144,54 @@ else
 fi
 
 # --- freecad_snap --------------------------------------------------------------------------
+SNAPCAM="-70,40,9,3,2,0.5,45" # the scripts' `camera -70 40 9 3 2 0.5` (fov 45)
+sproj() { $CHECK project "$SNAPCAM" $W $H "$@"; }
+MARKER=FF6A00 # freecad_snap's snap marker colour
+GUIDE=FFFF80  # its dotted guides
+run_snap() { # name -> OUT/snap_name.png, OUT/snap_name.txt
+    "${XVFB[@]}" "$BUILD/freecad_snap" --script "$TESTS/snap/$1.script" \
+        --screenshot "$OUT/snap_$1.png" --print --size ${W}x${H} >"$OUT/snap_$1.txt" 2>"$OUT/snap_$1.err"
+}
 if [ -x "$BUILD/freecad_snap" ]; then
+    SNAPS_RAN=""
+    for t in endpoint midpoint center intersection extension polyline; do
+        if run_snap $t; then
+            SNAPS_RAN="$SNAPS_RAN $t"
+            shot "freecad_snap $t: --print modes and points" snaps "$OUT/snap_$t.txt" "$TESTS/snap/$t.expected"
+        else
+            fail "freecad_snap $t: scripted run" "$(cat "$OUT/snap_$t.err")"
+        fi
+    done
+    ran() { case " $SNAPS_RAN " in *" $1 "*) return 0 ;; esac; return 1; }
+    if ran endpoint; then
+        shot "freecad_snap endpoint: square marker on the corner (6, 0, 1)" \
+            shape "$OUT/snap_endpoint.png" $MARKER $(sproj 6 0 1) 1.5 square
+        shot "freecad_snap endpoint: no guide" absent "$OUT/snap_endpoint.png" $GUIDE
+    fi
+    ran midpoint && shot "freecad_snap midpoint: triangle marker on (6, 2, 1)" \
+        shape "$OUT/snap_midpoint.png" $MARKER $(sproj 6 2 1) 1.5 triangle
+    if ran center; then
+        shot "freecad_snap center: circle marker on the hole centre (4.5, 2, 1)" \
+            shape "$OUT/snap_center.png" $MARKER $(sproj 4.5 2 1) 1.5 circle
+        shot "freecad_snap center: dotted circle guide along the hole's top edge" \
+            circle3d "$SNAPCAM" $W $H "$OUT/snap_center.png" $GUIDE 4.5 2 1 0 0 1 0.6 2.5 0.6
+    fi
+    ran intersection && shot "freecad_snap intersection: cross marker on (3.2, 0, 1)" \
+        shape "$OUT/snap_intersection.png" $MARKER $(sproj 3.2 0 1) 1.5 cross
+    if ran extension; then
+        shot "freecad_snap extension: plus marker on (6.8, 0, 1)" \
+            shape "$OUT/snap_extension.png" $MARKER $(sproj 6.8 0 1) 2 plus
+        shot "freecad_snap extension: dotted guide from the edge's end (6, 0, 1)" \
+            line "$OUT/snap_extension.png" $GUIDE $(sproj 6 0 1) $(sproj 6.7 0 1) 2 0.6
+    fi
+    if ran polyline; then
+        shot "freecad_snap polyline: perpendicular marker on (3.2, 2, 1)" \
+            shape "$OUT/snap_polyline.png" $MARKER $(sproj 3.2 2 1) 1.5 perpendicular
+        shot "freecad_snap polyline: dotted guide from the last point (6, 2, 1)" \
+            line "$OUT/snap_polyline.png" $GUIDE $(sproj 5.8 2 1) $(sproj 3.4 2 1) 2 0.6
+        shot "freecad_snap polyline: wire drawn through the snapped points (6, 0, 1)-(6, 2, 1)" \
+            line "$OUT/snap_polyline.png" FFFFFF $(sproj 6 0 1) $(sproj 6 2 1) 1.5 0.95
+    fi
     if "${XVFB[@]}" "$BUILD/freecad_snap" --script "$TESTS/snap/plumbing.script" \
         --screenshot "$OUT/snap_plumbing.png" --print --size ${W}x${H} \
         >"$OUT/snap_plumbing.txt" 2>"$OUT/snap_plumbing.err"; then
