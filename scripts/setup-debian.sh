@@ -10,6 +10,8 @@ PACKAGES=(
     libembree-dev libcgal-dev libgmp-dev libmpfr-dev
     # examples: meshes through OpenMesh, windows through GLFW under a virtual display
     libopenmesh-dev libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth
+    # C# / Unity binding tests under Mono
+    mono-mcs mono-runtime
 )
 
 missing=()
