@@ -1172,61 +1172,6 @@ typedef struct PickcubeEdgeCircle {
  */
 #define PICKCUBE_ERROR_INTERNAL 8
 
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-/**
- * Every mode, in flag-bit order.
- */
-#define SnapMode_EVERY { Endpoint, Midpoint, Center, Angle, Intersection, Perpendicular, Extension, Parallel, NearEdge, NearFace, Grid, Special, Ortho, Polar, }
-
-/**
- * The CAD default: endpoint, special, center, midpoint, angle, intersection,
- * perpendicular, extension, parallel, ortho, polar, near edge, near face, grid.
- */
-#define SnapPriority_CAD_DEFAULT { Endpoint, Special, Center, Midpoint, Angle, Intersection, Perpendicular, Extension, Parallel, Ortho, Polar, NearEdge, NearFace, Grid, }
-
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus

@@ -28,6 +28,8 @@ pub use topology::Topology;
 
 /// Coordinates larger than this (after subtracting the mesh centre) are rejected: beyond it
 /// `f32` local storage loses more than about a millionth of the extent.
+///
+/// cbindgen:ignore
 pub const MAX_COORDINATE: f64 = 1.0e15;
 
 /// Vertex positions as a strided view of the caller's array.

@@ -27,6 +27,8 @@ pub use ray::pick_ray;
 pub(crate) use ray::ray_frame;
 
 /// "No index": the triangle of a non-face hit, the element of an interior hit without one.
+///
+/// cbindgen:ignore
 pub const NO_INDEX: u32 = u32::MAX;
 
 /// The kind of a picked entity.
@@ -61,16 +63,28 @@ pub struct EntityFilter(u32);
 
 impl EntityFilter {
     /// Vertices.
+    ///
+    /// cbindgen:ignore
     pub const VERTEX: Self = Self(1);
     /// Edges.
+    ///
+    /// cbindgen:ignore
     pub const EDGE: Self = Self(2);
     /// Faces.
+    ///
+    /// cbindgen:ignore
     pub const FACE: Self = Self(4);
     /// The is-inside check.
+    ///
+    /// cbindgen:ignore
     pub const INTERIOR: Self = Self(8);
     /// Every kind.
+    ///
+    /// cbindgen:ignore
     pub const ALL: Self = Self(15);
     /// No kind (picks nothing).
+    ///
+    /// cbindgen:ignore
     pub const NONE: Self = Self(0);
 
     /// From C flag bits.

@@ -19,6 +19,8 @@ use crate::mesh::{Mesh, MeshDesc};
 pub use transform::validate_transform;
 
 /// Largest coordinate accepted for query positions, in world units.
+///
+/// cbindgen:ignore
 pub const MAX_POSITION: f64 = 1.0e15;
 pub(crate) use transform::min_singular_value;
 

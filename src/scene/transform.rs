@@ -5,6 +5,8 @@ use glam::{DAffine3, DMat3};
 use crate::error::{Error, Result};
 
 /// Largest translation accepted, in world units.
+///
+/// cbindgen:ignore
 pub const MAX_TRANSLATION: f64 = 1.0e15;
 
 /// Rejects transforms that are not finite, too large, or singular (a determinant below 1e-12

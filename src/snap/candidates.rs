@@ -13,6 +13,8 @@ use crate::query::{EntityKind, Hit, NO_INDEX};
 use crate::scene::{ObjectId, ObjectInstance, Snapshot};
 
 /// The angles of [`SnapMode::Angle`], in degrees (FreeCAD's list).
+///
+/// cbindgen:ignore
 pub const SNAP_ANGLES_DEGREES: [u32; 16] = [
     0, 30, 45, 60, 90, 120, 135, 150, 180, 210, 225, 240, 270, 300, 315, 330,
 ];
@@ -250,6 +252,8 @@ fn closest_segment_segment(a0: DVec3, a1: DVec3, b0: DVec3, b1: DVec3) -> Option
 
 /// At most this many segments (and triangles) nearest to the cursor take part in the pairwise
 /// intersection tests, so a dense region costs at most about 2000 pair tests.
+///
+/// cbindgen:ignore
 pub const MAX_INTERSECTION_PRIMITIVES: usize = 64;
 
 /// The segments nearest to the cursor (all of them when there are few), in canonical order.

@@ -15,6 +15,8 @@ use crate::scene::{MeshId, ObjectId, ObjectInstance};
 
 /// How many recently hovered straight edges extension and parallel snaps remember (as
 /// FreeCAD's `lastObj`).
+///
+/// cbindgen:ignore
 pub const HOVER_HISTORY: usize = 8;
 
 /// Exact circle data for one edge of a mesh, from a B-rep: replaces the fit.

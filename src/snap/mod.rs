@@ -77,6 +77,8 @@ pub use candidates::{MAX_INTERSECTION_PRIMITIVES, SNAP_ANGLES_DEGREES};
 pub use context::{EdgeCircle, HOVER_HISTORY, SnapContext, SnapPoints};
 
 /// Number of snap modes (including the ORTHO and POLAR constraints).
+///
+/// cbindgen:ignore
 pub const SNAP_MODE_COUNT: usize = 14;
 
 /// A set of snap modes as `u32` flags (`PICKCUBE_SNAP_*` in C).
@@ -85,40 +87,72 @@ pub struct SnapModes(u32);
 
 impl SnapModes {
     /// Vertices: edge end points, corners, isolated (point-cloud) points.
+    ///
+    /// cbindgen:ignore
     pub const ENDPOINT: Self = Self(1);
     /// Midpoints of edges (polylines, by arc length or on the recognised arc) and of the
     /// segments of general polylines.
+    ///
+    /// cbindgen:ignore
     pub const MIDPOINT: Self = Self(1 << 1);
     /// Centres of circular edges and arcs; centroids of planar faces.
+    ///
+    /// cbindgen:ignore
     pub const CENTER: Self = Self(1 << 2);
     /// Points at 0, 30, 45, 60, 90, ... 330 degrees on circular edges.
+    ///
+    /// cbindgen:ignore
     pub const ANGLE: Self = Self(1 << 3);
     /// Intersections of two edges (3D, apparent in the working plane) and of an edge with a
     /// face of another object. Only the [`MAX_INTERSECTION_PRIMITIVES`] segments and
     /// triangles nearest to the cursor are paired, which bounds the cost in dense regions.
+    ///
+    /// cbindgen:ignore
     pub const INTERSECTION: Self = Self(1 << 4);
     /// The foot of the perpendicular from the reference point onto an edge or face.
+    ///
+    /// cbindgen:ignore
     pub const PERPENDICULAR: Self = Self(1 << 5);
     /// Points on the line extending a straight edge beyond its ends.
+    ///
+    /// cbindgen:ignore
     pub const EXTENSION: Self = Self(1 << 6);
     /// Points on the line through the reference point parallel to a straight edge.
+    ///
+    /// cbindgen:ignore
     pub const PARALLEL: Self = Self(1 << 7);
     /// The nearest point on an edge.
+    ///
+    /// cbindgen:ignore
     pub const NEAR_EDGE: Self = Self(1 << 8);
     /// The nearest point on a face.
+    ///
+    /// cbindgen:ignore
     pub const NEAR_FACE: Self = Self(1 << 9);
     /// The nearest node of the working plane's grid.
+    ///
+    /// cbindgen:ignore
     pub const GRID: Self = Self(1 << 10);
     /// Points supplied by the caller per object ([`SnapPoints`]).
+    ///
+    /// cbindgen:ignore
     pub const SPECIAL: Self = Self(1 << 11);
     /// Constraint: points on the axis-parallel lines through the reference point.
+    ///
+    /// cbindgen:ignore
     pub const ORTHO: Self = Self(1 << 12);
     /// Constraint: points on lines through the reference point at multiples of the polar step
     /// in the working plane.
+    ///
+    /// cbindgen:ignore
     pub const POLAR: Self = Self(1 << 13);
     /// Every mode.
+    ///
+    /// cbindgen:ignore
     pub const ALL: Self = Self((1 << SNAP_MODE_COUNT) - 1);
     /// No mode (snaps nothing).
+    ///
+    /// cbindgen:ignore
     pub const NONE: Self = Self(0);
 
     /// From C flag bits.
@@ -205,6 +239,8 @@ pub enum SnapMode {
 
 impl SnapMode {
     /// Every mode, in flag-bit order.
+    ///
+    /// cbindgen:ignore
     pub const EVERY: [SnapMode; SNAP_MODE_COUNT] = [
         SnapMode::Endpoint,
         SnapMode::Midpoint,
@@ -258,6 +294,8 @@ pub struct SnapPriority {
 impl SnapPriority {
     /// The CAD default: endpoint, special, center, midpoint, angle, intersection,
     /// perpendicular, extension, parallel, ortho, polar, near edge, near face, grid.
+    ///
+    /// cbindgen:ignore
     pub const CAD_DEFAULT: [SnapMode; SNAP_MODE_COUNT] = [
         SnapMode::Endpoint,
         SnapMode::Special,
