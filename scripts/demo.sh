@@ -1,27 +1,34 @@
 #!/usr/bin/env bash
 # The README's first command (`make demo`): builds the library, installs it into build/prefix,
-# builds the C/C++ examples against the installed package, and runs the demo:
+# builds the C/C++ examples against the installed package, and runs the demo, the
+# FreeCAD-style snapping demo freecad_snap on its built-in model:
 #   - with a display ($DISPLAY set): the interactive window;
-#   - without one: one scripted run under xvfb-run that writes build/demo.png and prints the
-#     results.
-# The demo is glfw_viewer (picking) until freecad_snap is wired to the snapping C ABI.
+#   - without one: one scripted run under xvfb-run (tests/examples/snap/demo.script: a wire
+#     drawn through endpoint, midpoint, centre and intersection snaps, then an extension
+#     guide) that prints one line per snap and writes the last frame to build/demo.png.
 #
-# Usage: scripts/demo.sh [--screenshots] [--snap] [-- DEMO ARGS...]
-#   --screenshots  regenerate the documentation images in docs/images/ (needs xvfb-run)
-#   --snap         run freecad_snap (the snapping demo) instead of the viewer
+# Usage: scripts/demo.sh [--screenshots] [--viewer] [-- DEMO ARGS...]
+#   --screenshots  regenerate the documentation images in docs/images/ (needs xvfb-run):
+#                  snap_endpoint, snap_midpoint, snap_center, snap_intersection,
+#                  snap_extension, snap_model (the demo run) and viewer_* (glfw_viewer)
+#   --viewer       run glfw_viewer (the picking viewer) instead of the snap demo
+#   --snap         the snap demo (the default; kept for older instructions)
+#   DEMO ARGS      passed to the demo, e.g. `-- my_part.stl` (a mesh file instead of the
+#                  built-in model)
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 PREFIX=$ROOT/build/prefix
 EXAMPLES=$ROOT/build/examples
 SCREENSHOTS=0
-DEMO=glfw_viewer
+DEMO=freecad_snap
 while [ $# -gt 0 ]; do
     case "$1" in
         --screenshots) SCREENSHOTS=1 ;;
         --snap) DEMO=freecad_snap ;;
+        --viewer) DEMO=glfw_viewer ;;
         --) shift; break ;;
-        *) echo "usage: $0 [--screenshots] [--snap] [-- DEMO ARGS...]" >&2; exit 2 ;;
+        *) echo "usage: $0 [--screenshots] [--viewer] [-- DEMO ARGS...]" >&2; exit 2 ;;
     esac
     shift
 done
@@ -46,15 +53,26 @@ if [ "$SCREENSHOTS" = 1 ]; then
             --screenshot "build/shot.png" --size 1024x640 >/dev/null
         python3 tests/examples/png_check.py compress build/shot.png "docs/images/viewer_$t.png"
     done
-    "${XVFB[@]}" "$EXAMPLES/freecad_snap" --script tests/examples/snap/plumbing.script \
-        --screenshot build/shot.png --size 1024x640 >/dev/null
-    python3 tests/examples/png_check.py compress build/shot.png docs/images/snap_model.png
+    # The snap demo: one image per mode (the test scripts), and the demo run.
+    for t in endpoint midpoint center intersection extension demo; do
+        "${XVFB[@]}" "$EXAMPLES/freecad_snap" --script "tests/examples/snap/$t.script" \
+            --screenshot build/shot.png --size 1024x640 >/dev/null
+        name=$t
+        [ $t = demo ] && name=model
+        python3 tests/examples/png_check.py compress build/shot.png "docs/images/snap_$name.png"
+    done
     ls -l docs/images
     exit 0
 fi
 
 if [ -n "${DISPLAY:-}" ]; then
-    echo "demo.sh: starting $DEMO (H toggles the key help, ESC quits)"
+    if [ "$DEMO" = freecad_snap ]; then
+        echo "demo.sh: starting freecad_snap: move the mouse over the plate to snap, click to add"
+        echo "         wire points, ENTER finishes; keys 1-9, 0, O, S toggle snap modes, L the lock;"
+        echo "         drag to orbit, middle-drag to pan, wheel to zoom; ESC quits"
+    else
+        echo "demo.sh: starting glfw_viewer (H toggles the key help, ESC quits)"
+    fi
     exec "$EXAMPLES/$DEMO" "$@"
 fi
 
@@ -63,7 +81,7 @@ echo "demo.sh: no \$DISPLAY: one scripted run of $DEMO under xvfb-run"
 if [ "$DEMO" = glfw_viewer ]; then
     SCRIPT=tests/examples/demo.script
 else
-    SCRIPT=tests/examples/snap/plumbing.script
+    SCRIPT=tests/examples/snap/demo.script
 fi
 "${XVFB[@]}" "$EXAMPLES/$DEMO" --script "$SCRIPT" --screenshot build/demo.png --print "$@"
 echo "demo.sh: wrote $ROOT/build/demo.png"

@@ -154,7 +154,7 @@ run_snap() { # name -> OUT/snap_name.png, OUT/snap_name.txt
 }
 if [ -x "$BUILD/freecad_snap" ]; then
     SNAPS_RAN=""
-    for t in endpoint midpoint center intersection extension polyline; do
+    for t in endpoint midpoint center intersection extension polyline demo; do
         if run_snap $t; then
             SNAPS_RAN="$SNAPS_RAN $t"
             shot "freecad_snap $t: --print modes and points" snaps "$OUT/snap_$t.txt" "$TESTS/snap/$t.expected"
