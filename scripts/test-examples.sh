@@ -15,8 +15,10 @@
 #                   expected mode (square endpoint, triangle midpoint, circle centre, cross
 #                   intersection, plus extension, perpendicular sign) is drawn where an
 #                   independent projection of the expected point lands, with the dotted guide
-#                   line or circle where the expected guide projects; plus the plumbing run
-#                   (toolbar keys, lock off: no marker)
+#                   line or circle where the expected guide projects; the wire through the
+#                   clicked snaps; the scripted `make demo` run (snap/demo.script); a run on a
+#                   mesh file (fixtures/cube_quads.obj); plus the plumbing run (toolbar keys,
+#                   lock off: no marker)
 #
 # Usage: scripts/test-examples.sh [--no-build]   (--no-build: use the installed build/prefix)
 # Prints "N passed, M failed" last; exits non-zero when anything failed.
@@ -148,8 +150,8 @@ SNAPCAM="-70,40,9,3,2,0.5,45" # the scripts' `camera -70 40 9 3 2 0.5` (fov 45)
 sproj() { $CHECK project "$SNAPCAM" $W $H "$@"; }
 MARKER=FF6A00 # freecad_snap's snap marker colour
 GUIDE=FFFF80  # its dotted guides
-run_snap() { # name -> OUT/snap_name.png, OUT/snap_name.txt
-    "${XVFB[@]}" "$BUILD/freecad_snap" --script "$TESTS/snap/$1.script" \
+run_snap() { # name [MESHFILE] -> OUT/snap_name.png, OUT/snap_name.txt
+    "${XVFB[@]}" "$BUILD/freecad_snap" ${2:+"$2"} --script "$TESTS/snap/$1.script" \
         --screenshot "$OUT/snap_$1.png" --print --size ${W}x${H} >"$OUT/snap_$1.txt" 2>"$OUT/snap_$1.err"
 }
 if [ -x "$BUILD/freecad_snap" ]; then
@@ -162,6 +164,17 @@ if [ -x "$BUILD/freecad_snap" ]; then
             fail "freecad_snap $t: scripted run" "$(cat "$OUT/snap_$t.err")"
         fi
     done
+    if [ -x "$BUILD/openmesh_pick" ]; then # freecad_snap reads mesh files through OpenMesh
+        if run_snap mesh "$TESTS/fixtures/cube_quads.obj"; then
+            SNAPS_RAN="$SNAPS_RAN mesh"
+            shot "freecad_snap on cube_quads.obj: --print modes and points" \
+                snaps "$OUT/snap_mesh.txt" "$TESTS/snap/mesh.expected"
+            shot "freecad_snap on cube_quads.obj: triangle marker on the edge midpoint (0.5, 0, 1)" \
+                shape "$OUT/snap_mesh.png" $MARKER $($CHECK project -70,40,4,0.5,0.5,0.5,45 $W $H 0.5 0 1) 1.5 triangle
+        else
+            fail "freecad_snap on cube_quads.obj: scripted run" "$(cat "$OUT/snap_mesh.err")"
+        fi
+    fi
     ran() { case " $SNAPS_RAN " in *" $1 "*) return 0 ;; esac; return 1; }
     if ran endpoint; then
         shot "freecad_snap endpoint: square marker on the corner (6, 0, 1)" \
