@@ -22,6 +22,7 @@ mod meshio;
 mod report;
 mod rng;
 mod scaling;
+mod snap;
 mod streams;
 mod timing;
 mod torus;
@@ -66,8 +67,8 @@ const SCENARIOS: &[Scenario] = &[
     },
     Scenario {
         name: "snap",
-        summary: "snap candidates and ranking (planned)",
-        run: None,
+        summary: "snapping with every mode on along a path over a 1M-triangle CAD plate, against a plain pick",
+        run: Some(snap::run),
         table: report::table,
     },
 ];
