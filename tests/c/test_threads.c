@@ -283,10 +283,15 @@ static void test_cursor_busy_from_two_threads(void) {
     CHECK(pthread_join(thread, NULL) == 0);
     printf("    main thread: %d attempts, %d ok, %d busy; other thread: %d calls, %d ok, %d busy\n",
            attempts, ok, busy, s.calls, s.ok, s.busy);
-    CHECK(busy >= 1);
+    /* Which thread sees BUSY depends on the scheduler (under valgrind, which runs one thread
+     * at a time, the other thread meets the lock held by this one): require that the
+     * contention was seen from some side, that calls got through, and nothing else. The
+     * exact BUSY behaviour with the lock held is tested deterministically in Rust
+     * (src/ffi/tests.rs). */
+    CHECK(busy + s.busy >= 1);
     CHECK(other == 0);
     CHECK(s.other == 0);
-    CHECK(s.ok >= 1);
+    CHECK(ok + s.ok >= 1);
     /* Afterwards the cursor is fine. */
     {
         PickcubeHit hit;
