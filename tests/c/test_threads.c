@@ -5,6 +5,7 @@
 #include "pc_test.h"
 
 #include <pthread.h>
+#include <sched.h>
 
 #define PICKERS 3
 #define COMMITS 150
@@ -269,12 +270,16 @@ static void test_cursor_busy_from_two_threads(void) {
             busy++;
             if (busy == 1) CHECK_MESSAGE("cursor is in use by another thread");
         } else other++;
-        if (busy >= 3) {
-            int calls;
+        if (attempts % 64 == 0 || busy >= 3) {
+            int calls, other_busy, other_ok;
             pthread_mutex_lock(&busy_lock);
             calls = s.calls;
+            other_busy = s.busy;
+            other_ok = s.ok;
             pthread_mutex_unlock(&busy_lock);
-            if (calls >= 2) break;
+            /* Contention seen from either side, and calls through on both sides or many. */
+            if (busy + other_busy >= 3 && calls >= 2 && (ok >= 1 || other_ok >= 1)) break;
+            sched_yield(); /* let the other thread run (valgrind runs one thread at a time) */
         }
     }
     pthread_mutex_lock(&busy_lock);
