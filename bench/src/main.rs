@@ -17,6 +17,7 @@ mod cli;
 mod cursor;
 #[cfg(pickcube_embree)]
 mod embree;
+mod ffi;
 mod machine;
 mod meshio;
 mod report;
@@ -55,8 +56,8 @@ const SCENARIOS: &[Scenario] = &[
     },
     Scenario {
         name: "ffi",
-        summary: "the same picks through the C ABI (planned)",
-        run: None,
+        summary: "the same picks through the Rust API and the C ABI: the cost of the boundary",
+        run: Some(ffi::run),
         table: report::table,
     },
     Scenario {
