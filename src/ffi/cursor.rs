@@ -28,6 +28,8 @@ pub(super) struct CursorState {
     pub(super) snap_candidates: Vec<SnapCandidate>,
     /// Serial of the scene of the last pick (0: none yet).
     scene: u64,
+    /// The snapshot of the last pick, reused while the scene has not committed since.
+    pub(super) snapshot: Option<std::sync::Arc<crate::scene::Snapshot>>,
     /// Statistics of the cursor's work before its cache was last dropped for a scene change.
     carried: CursorStats,
 }
@@ -40,6 +42,7 @@ impl CursorState {
             snap: SnapContext::new(),
             snap_candidates: Vec::new(),
             scene: 0,
+            snapshot: None,
             carried: CursorStats::default(),
         }
     }
@@ -485,8 +488,9 @@ pub unsafe extern "C" fn pickcube_cursor_pick(
         let out = unsafe { Out::new(out, "out") }?;
         let mut state = cursor.lock()?;
         state.prepare(scene);
-        let snapshot = scene.shared.snapshot();
-        let hit = state.cursor.pick(&snapshot, dvec3(position))?;
+        let state = &mut *state;
+        let snapshot = scene.shared.current_snapshot(&mut state.snapshot);
+        let hit = state.cursor.pick(snapshot, dvec3(position))?;
         out.write(hit.as_ref().map_or_else(PickcubeHit::default, hit_to_c));
         Ok(())
     })
@@ -531,8 +535,9 @@ pub unsafe extern "C" fn pickcube_cursor_pick_ray(
         };
         let mut state = cursor.lock()?;
         state.prepare(scene);
-        let snapshot = scene.shared.snapshot();
-        let hit = state.cursor.pick_ray(&snapshot, &ray)?;
+        let state = &mut *state;
+        let snapshot = scene.shared.current_snapshot(&mut state.snapshot);
+        let hit = state.cursor.pick_ray(snapshot, &ray)?;
         out.write(hit.as_ref().map_or_else(PickcubeHit::default, hit_to_c));
         Ok(())
     })

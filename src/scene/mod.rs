@@ -530,10 +530,20 @@ fn world_box(mesh: &Mesh, transform: &DAffine3) -> Option<(DVec3, DVec3)> {
 
 /// A scene shared between threads: edits and commits are serialized by a mutex; queries read
 /// the last published snapshot and never wait for an edit in progress.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct SharedScene {
     editor: Mutex<Scene>,
     published: RwLock<Arc<Snapshot>>,
+    /// Commit number of `published`, readable without the lock: lets a reader that already
+    /// holds the current snapshot keep it without touching the lock or the reference count.
+    published_commit: AtomicU64,
+    scene_serial: u64,
+}
+
+impl Default for SharedScene {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 impl SharedScene {
@@ -542,6 +552,8 @@ impl SharedScene {
         let scene = Scene::new();
         let snapshot = scene.snapshot();
         Self {
+            scene_serial: snapshot.scene_serial,
+            published_commit: AtomicU64::new(snapshot.commit),
             editor: Mutex::new(scene),
             published: RwLock::new(snapshot),
         }
@@ -576,8 +588,24 @@ impl SharedScene {
         // either order: keep the newer snapshot.
         if published.commit < snapshot.commit {
             *published = snapshot.clone();
+            self.published_commit
+                .store(snapshot.commit, Ordering::Release);
         }
         Ok(snapshot)
+    }
+
+    /// The last published snapshot through a reader's own cache: when `cached` already holds
+    /// it (same scene, same commit), it is returned as is — one atomic load, no lock, no
+    /// reference-count traffic, which matters for picks at kilohertz rates. Otherwise the
+    /// published snapshot is fetched into `cached`.
+    pub fn current_snapshot<'a>(&self, cached: &'a mut Option<Arc<Snapshot>>) -> &'a Arc<Snapshot> {
+        let commit = self.published_commit.load(Ordering::Acquire);
+        let fresh =
+            matches!(cached, Some(s) if s.commit == commit && s.scene_serial == self.scene_serial);
+        if !fresh {
+            *cached = Some(self.snapshot());
+        }
+        cached.get_or_insert_with(|| self.snapshot())
     }
 
     /// The last published snapshot.
