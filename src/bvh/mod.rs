@@ -347,21 +347,85 @@ impl Walk for Tree {
 
 impl Walk for WideTree {
     #[inline]
-    fn walk<B, L>(
+    fn walk<B, L>(&self, best: &mut f64, counters: &mut TraversalCounters, mut bound: B, leaf: L)
+    where
+        B: FnMut(DVec3, DVec3) -> f64,
+        L: FnMut(usize, usize, &mut f64),
+    {
+        self.walk_boxes(
+            best,
+            counters,
+            |lo, hi| bound(lo.as_dvec3(), hi.as_dvec3()),
+            leaf,
+        );
+    }
+}
+
+/// A pick region seen from a mesh's local frame, in `f32`, for [`WideTree::walk_region`]:
+/// the cursor, the region's local box, the world-scale factor, and a rounding allowance.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RegionQuery {
+    /// The cursor in mesh storage coordinates, rounded to `f32`.
+    pub p: Vec3A,
+    /// The region's local box, rounded outwards.
+    pub lo: Vec3A,
+    pub hi: Vec3A,
+    /// Added to every node box before the tests: covers the rounding of `p` and of the
+    /// `f32` arithmetic, so the bound stays below the exact one.
+    pub slack: f32,
+    /// Square of the least world stretch of the object's transform, rounded down.
+    pub scale_sq: f32,
+}
+
+impl WideTree {
+    /// The traversal of [`traverse`] for the common case of a pick region, with the node tests
+    /// (region overlap and box distance) in `f32` SIMD arithmetic instead of per-child `f64`.
+    #[inline]
+    pub(crate) fn walk_region<L>(
+        &self,
+        q: &RegionQuery,
+        best: &mut f64,
+        counters: &mut TraversalCounters,
+        leaf: L,
+    ) where
+        L: FnMut(usize, usize, &mut f64),
+    {
+        let slack = Vec3A::splat(q.slack);
+        self.walk_boxes(
+            best,
+            counters,
+            |lo, hi| {
+                let lo = lo - slack;
+                let hi = hi + slack;
+                if !(lo.cmple(q.hi).all() && q.lo.cmple(hi).all()) {
+                    return f64::INFINITY;
+                }
+                let d = (lo - q.p).max(Vec3A::ZERO).max(q.p - hi);
+                // f32 rounding of the three products and two sums is far below 1e-5.
+                (d.length_squared() * q.scale_sq) as f64 * (1.0 - 1e-5)
+            },
+            leaf,
+        );
+    }
+
+    /// The wide best-first walk, with child boxes in mesh-local `f32` as decoded from the
+    /// quantized nodes (rounded outwards by obvhs, so they contain the exact boxes).
+    #[inline]
+    fn walk_boxes<B, L>(
         &self,
         best: &mut f64,
         counters: &mut TraversalCounters,
         mut bound: B,
         mut leaf: L,
     ) where
-        B: FnMut(DVec3, DVec3) -> f64,
+        B: FnMut(Vec3A, Vec3A) -> f64,
         L: FnMut(usize, usize, &mut f64),
     {
         if self.nodes.is_empty() {
             return;
         }
         counters.nodes_visited += 1;
-        let root_bound = bound(self.bounds.min.as_dvec3(), self.bounds.max.as_dvec3());
+        let root_bound = bound(self.bounds.min, self.bounds.max);
         if root_bound == f64::INFINITY || root_bound > *best {
             return;
         }
@@ -389,9 +453,7 @@ impl Walk for WideTree {
                 }
                 counters.nodes_visited += 1;
                 let local = node.local_child_aabb(c);
-                let lo = (local.min * extent + origin).as_dvec3();
-                let hi = (local.max * extent + origin).as_dvec3();
-                let b = bound(lo, hi);
+                let b = bound(local.min * extent + origin, local.max * extent + origin);
                 if b == f64::INFINITY || b > *best {
                     continue;
                 }

@@ -171,6 +171,47 @@ impl<'a> ObjectFrame<'a> {
         self.distance_bound(lo, hi)
     }
 
+    /// The region in `f32` for the fast region walk ([`crate::bvh::WideTree::walk_region`]).
+    pub(crate) fn region_query(&self) -> crate::bvh::RegionQuery {
+        let down = |x: f64| {
+            let f = x as f32;
+            if (f as f64) > x { f.next_down() } else { f }
+        };
+        let up = |x: f64| {
+            let f = x as f32;
+            if (f as f64) < x { f.next_up() } else { f }
+        };
+        let mesh_extent = self
+            .instance
+            .mesh
+            .bounds
+            .min
+            .abs()
+            .max(self.instance.mesh.bounds.max.abs())
+            .max_element();
+        let p = self.local_position.as_vec3a();
+        // Covers |p − p32| (half an f32 ulp of |p|) and the cancellation in box − p (an ulp
+        // of the box coordinates), with a wide margin.
+        let slack = 1e-6 * (p.abs().max_element() + mesh_extent.max(0.0))
+            + self.slack as f32
+            + f32::MIN_POSITIVE;
+        crate::bvh::RegionQuery {
+            p,
+            lo: glam::Vec3A::new(
+                down(self.local_min.x),
+                down(self.local_min.y),
+                down(self.local_min.z),
+            ),
+            hi: glam::Vec3A::new(
+                up(self.local_max.x),
+                up(self.local_max.y),
+                up(self.local_max.z),
+            ),
+            slack,
+            scale_sq: (self.scale_sq as f32) * (1.0 - 1e-6),
+        }
+    }
+
     /// Lower bound without the region: for unbounded nearest-surface searches.
     #[inline]
     pub(crate) fn distance_bound(&self, lo: DVec3, hi: DVec3) -> f64 {
@@ -382,28 +423,23 @@ fn search_kind(
     let mut best_key = best.map_or(f64::INFINITY, |b| prune_key(b.hit.distance));
     // Nearest priority mixes kinds in one ranking: a later kind must still beat the best so
     // far; topology priority searches one kind at a time, so the same rule applies.
-    traverse(
-        tree,
-        &mut best_key,
-        counters,
-        |lo, hi| object.region_bound(lo, hi),
-        |first, count, key| {
-            for i in first..first + count {
-                if let Some(hit) = object.primitive(frame, kind, i, *key, true) {
-                    offer(
-                        best,
-                        priority,
-                        Candidate {
-                            hit,
-                            slot,
-                            primitive: i as u32,
-                        },
-                    );
-                    *key = prune_key(best.expect("just offered").hit.distance);
-                }
+    let query = object.region_query();
+    tree.walk_region(&query, &mut best_key, counters, |first, count, key| {
+        for i in first..first + count {
+            if let Some(hit) = object.primitive(frame, kind, i, *key, true) {
+                offer(
+                    best,
+                    priority,
+                    Candidate {
+                        hit,
+                        slot,
+                        primitive: i as u32,
+                    },
+                );
+                *key = prune_key(best.expect("just offered").hit.distance);
             }
-        },
-    );
+        }
+    });
 }
 
 impl ObjectFrame<'_> {
