@@ -16,6 +16,17 @@ fn square() -> (Vec<f32>, Vec<u32>) {
     )
 }
 
+/// The unit square as one object at the identity, committed.
+fn square_snapshot() -> std::sync::Arc<pickcube::Snapshot> {
+    let (p, t) = square();
+    let mut scene = Scene::new();
+    let mesh = scene
+        .add_mesh(&MeshDesc::new(Positions::packed_f32(&p), &t))
+        .unwrap();
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    scene.commit()
+}
+
 fn cursor(h: f64) -> Cursor {
     Cursor::new(PickRequest {
         pick_distance: h,
@@ -26,13 +37,7 @@ fn cursor(h: f64) -> Cursor {
 
 #[test]
 fn vertex_inside_the_cube_beats_a_nearer_edge_point() {
-    let (p, t) = square();
-    let mut scene = Scene::new();
-    let mesh = scene
-        .add_mesh(&MeshDesc::new(Positions::packed_f32(&p), &t))
-        .unwrap();
-    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
-    let snap = scene.commit();
+    let snap = square_snapshot();
     let mut c = cursor(0.15);
     // The edge y = 0 is 0.02 away, the corner (1, 0) about 0.10: the vertex wins.
     let hit = c.pick(&snap, DVec3::new(0.9, 0.02, 0.05)).unwrap().unwrap();
@@ -53,13 +58,7 @@ fn vertex_inside_the_cube_beats_a_nearer_edge_point() {
 
 #[test]
 fn of_two_vertices_in_the_cube_the_nearer_wins() {
-    let (p, t) = square();
-    let mut scene = Scene::new();
-    let mesh = scene
-        .add_mesh(&MeshDesc::new(Positions::packed_f32(&p), &t))
-        .unwrap();
-    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
-    let snap = scene.commit();
+    let snap = square_snapshot();
     let mut c = cursor(0.8);
     let hit = c.pick(&snap, DVec3::new(0.45, 0.2, 0.0)).unwrap().unwrap();
     assert_eq!((hit.kind, hit.element), (EntityKind::Vertex, 0));
@@ -69,13 +68,7 @@ fn of_two_vertices_in_the_cube_the_nearer_wins() {
 
 #[test]
 fn the_filter_removes_kinds() {
-    let (p, t) = square();
-    let mut scene = Scene::new();
-    let mesh = scene
-        .add_mesh(&MeshDesc::new(Positions::packed_f32(&p), &t))
-        .unwrap();
-    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
-    let snap = scene.commit();
+    let snap = square_snapshot();
     let at = DVec3::new(0.95, 0.03, 0.01);
     let kinds = |filter| {
         let mut c = Cursor::new(PickRequest {
@@ -458,13 +451,7 @@ fn a_ray_that_misses_every_surface_still_picks_wires_and_points() {
 
 #[test]
 fn pick_all_lists_every_candidate_in_ranking_order() {
-    let (p, t) = square();
-    let mut scene = Scene::new();
-    let mesh = scene
-        .add_mesh(&MeshDesc::new(Positions::packed_f32(&p), &t))
-        .unwrap();
-    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
-    let snap = scene.commit();
+    let snap = square_snapshot();
     let mut c = cursor(0.2);
     let mut all = Vec::new();
     c.pick_all(&snap, DVec3::new(0.9, 0.1, 0.0), &mut all)

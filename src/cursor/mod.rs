@@ -261,29 +261,20 @@ impl Cursor {
         self.request.validate()?;
         // The surface hit is found fresh; the pick at the hit point goes through the cache,
         // which a coherent mouse path keeps warm.
-        match query::ray::first_surface_hit(
+        let hit = match query::ray::surface_point(
             snapshot,
             ray,
             self.request.object_mask,
             &mut self.scratch.counters,
         ) {
-            Some(surface) => {
-                let position = ray.origin + ray.direction.normalize() * surface.t;
+            Some((position, surface)) => {
                 let found = self.pick_unaccounted(snapshot, position)?;
-                if found.is_none() && self.request.filter.contains(EntityKind::Face) {
-                    let hit = query::ray::surface_hit_as_face(snapshot, &surface, position);
-                    self.last_hit = Some(hit);
-                    return Ok(Some(hit));
-                }
-                Ok(found)
+                query::ray::or_hit_face(snapshot, &self.request, &surface, position, found)
             }
-            None => {
-                let hit =
-                    query::ray::near_ray(snapshot, &self.request, ray, &mut self.scratch.counters);
-                self.last_hit = hit;
-                Ok(hit)
-            }
-        }
+            None => query::ray::near_ray(snapshot, &self.request, ray, &mut self.scratch.counters),
+        };
+        self.last_hit = hit;
+        Ok(hit)
     }
 }
 

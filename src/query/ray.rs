@@ -148,10 +148,9 @@ pub fn pick_ray(
 ) -> Result<Option<Hit>> {
     ray.validate()?;
     request.validate()?;
-    if let Some(hit) = first_surface_hit(snapshot, ray, request.object_mask, &mut scratch.counters)
+    if let Some((position, hit)) =
+        surface_point(snapshot, ray, request.object_mask, &mut scratch.counters)
     {
-        let (dir, _) = normalized(ray);
-        let position = ray.origin + dir * hit.t;
         let found = pick_near_face(
             snapshot,
             request,
@@ -159,17 +158,40 @@ pub fn pick_ray(
             scratch,
             Some((hit.slot, hit.primitive)),
         )?;
-        // The face the ray met is always a candidate, even when rounding puts the hit point a
-        // hair outside a region of zero size.
-        if found.is_none() && request.filter.contains(EntityKind::Face) {
-            return Ok(Some(surface_hit_as_face(snapshot, &hit, position)));
-        }
-        return Ok(found);
+        return Ok(or_hit_face(snapshot, request, &hit, position, found));
     }
     Ok(near_ray(snapshot, request, ray, &mut scratch.counters))
 }
 
-pub(crate) fn surface_hit_as_face(snapshot: &Snapshot, hit: &SurfaceHit, position: DVec3) -> Hit {
+/// Where a ray pick places the region: the point where the ray first meets a surface, with
+/// the triangle it met; `None` when it meets none.
+pub(crate) fn surface_point(
+    snapshot: &Snapshot,
+    ray: &Ray,
+    object_mask: u32,
+    counters: &mut TraversalCounters,
+) -> Option<(DVec3, SurfaceHit)> {
+    let hit = first_surface_hit(snapshot, ray, object_mask, counters)?;
+    let (dir, _) = normalized(ray);
+    Some((ray.origin + dir * hit.t, hit))
+}
+
+/// The rule after the pick at the surface point: the face the ray met is always a candidate,
+/// even when rounding puts the hit point a hair outside a region of zero size.
+pub(crate) fn or_hit_face(
+    snapshot: &Snapshot,
+    request: &PickRequest,
+    surface: &SurfaceHit,
+    position: DVec3,
+    found: Option<Hit>,
+) -> Option<Hit> {
+    if found.is_none() && request.filter.contains(EntityKind::Face) {
+        return Some(surface_hit_as_face(snapshot, surface, position));
+    }
+    found
+}
+
+fn surface_hit_as_face(snapshot: &Snapshot, hit: &SurfaceHit, position: DVec3) -> Hit {
     let instance = snapshot.slot(hit.slot).expect("hit slots are live");
     let trees = &instance.mesh.trees;
     let triangle = trees.face_triangles[hit.primitive as usize];
