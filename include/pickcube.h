@@ -700,7 +700,8 @@ typedef struct PickcubeCursorStats {
    */
   uint64_t picks;
   /**
-   * Picks answered from the coherence cache without exact recomputation.
+   * Picks in which the coherence cache answered at least one entity kind without a tree
+   * search (from a neutral zone: its listed primitives only, or nothing).
    */
   uint64_t cache_hits;
   /**

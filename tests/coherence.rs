@@ -298,3 +298,9 @@ fn one_cursor_on_two_scenes_keeps_them_apart() {
         assert_same_hit(got.as_ref(), want.as_ref(), &format!("step {step}"));
     }
 }
+/// A path whose edit validates a neutral zone between collecting a pick's candidate objects
+/// and searching them; the validation must not replace those objects.
+#[test]
+fn a_zone_validated_after_an_edit_leaves_the_pick_objects_alone() {
+    walk(12608488590850192344, DVec3::new(-3.0e7, 1.0e7, 2.0e6));
+}

@@ -377,35 +377,137 @@ pub(crate) struct RegionQuery {
     pub scale_sq: f32,
 }
 
+/// The bound of [`WideTree::walk_region`] for one box: the squared world distance from the
+/// cursor, scaled down by a rounding allowance, or infinity when the box misses the region.
+#[inline]
+fn region_bound(q: &RegionQuery, lo: Vec3A, hi: Vec3A) -> f64 {
+    let slack = Vec3A::splat(q.slack);
+    let lo = lo - slack;
+    let hi = hi + slack;
+    if !(lo.cmple(q.hi).all() && q.lo.cmple(hi).all()) {
+        return f64::INFINITY;
+    }
+    let d = (lo - q.p).max(Vec3A::ZERO).max(q.p - hi);
+    // f32 rounding of the three products and two sums is far below 1e-5.
+    (d.length_squared() * q.scale_sq) as f64 * (1.0 - 1e-5)
+}
+
+/// `a` if it is the larger, else `b`; for finite values, without the NaN handling of
+/// `f32::max`, so the lane loops below compile to plain SIMD max instructions.
+#[inline(always)]
+fn larger(a: f32, b: f32) -> f32 {
+    if a > b { a } else { b }
+}
+
+/// The squared world distance bound (before the rounding allowance) from the cursor to each
+/// of a node's eight child boxes, `f32::INFINITY` for empty children and for children that
+/// miss the region. The child boxes are decoded as `p + extent × q` exactly as obvhs's
+/// `child_aabb` does, so they contain the exact boxes; the slack covers the rest.
+#[inline(always)]
+fn region_bounds8(node: &CwBvhNode, q: &RegionQuery) -> [f32; 8] {
+    let extent = node.compute_extent();
+    let (ex, ey, ez) = (extent.x, extent.y, extent.z);
+    let (px, py, pz) = (node.p.x, node.p.y, node.p.z);
+    let s = q.slack;
+    let mut out = [f32::INFINITY; 8];
+    for (c, bound) in out.iter_mut().enumerate() {
+        let lx = px + ex * node.child_min_x[c] as f32 - s;
+        let hx = px + ex * node.child_max_x[c] as f32 + s;
+        let ly = py + ey * node.child_min_y[c] as f32 - s;
+        let hy = py + ey * node.child_max_y[c] as f32 + s;
+        let lz = pz + ez * node.child_min_z[c] as f32 - s;
+        let hz = pz + ez * node.child_max_z[c] as f32 + s;
+        let meets = (lx <= q.hi.x)
+            & (q.lo.x <= hx)
+            & (ly <= q.hi.y)
+            & (q.lo.y <= hy)
+            & (lz <= q.hi.z)
+            & (q.lo.z <= hz)
+            & (node.child_meta[c] != 0);
+        let dx = larger(larger(lx - q.p.x, 0.0), q.p.x - hx);
+        let dy = larger(larger(ly - q.p.y, 0.0), q.p.y - hy);
+        let dz = larger(larger(lz - q.p.z, 0.0), q.p.z - hz);
+        let d2 = (dx * dx + dy * dy + dz * dz) * q.scale_sq;
+        *bound = if meets { d2 } else { f32::INFINITY };
+    }
+    out
+}
+
+/// Number of non-empty children of a wide node (empty ones have a zero meta byte).
+#[inline(always)]
+fn child_count(node: &CwBvhNode) -> u32 {
+    let m = u64::from_le_bytes(node.child_meta);
+    let any = m | (m >> 1) | (m >> 2) | (m >> 3) | (m >> 4) | (m >> 5) | (m >> 6) | (m >> 7);
+    (any & 0x0101_0101_0101_0101).count_ones()
+}
+
 impl WideTree {
     /// The traversal of [`traverse`] for the common case of a pick region, with the node tests
-    /// (region overlap and box distance) in `f32` SIMD arithmetic instead of per-child `f64`.
+    /// (region overlap and box distance) of all eight children of a node at once, in `f32`
+    /// lanes that the compiler vectorizes, instead of one child at a time in `f64`.
     #[inline]
     pub(crate) fn walk_region<L>(
         &self,
         q: &RegionQuery,
         best: &mut f64,
         counters: &mut TraversalCounters,
-        leaf: L,
+        mut leaf: L,
     ) where
         L: FnMut(usize, usize, &mut f64),
     {
-        let slack = Vec3A::splat(q.slack);
-        self.walk_boxes(
-            best,
-            counters,
-            |lo, hi| {
-                let lo = lo - slack;
-                let hi = hi + slack;
-                if !(lo.cmple(q.hi).all() && q.lo.cmple(hi).all()) {
-                    return f64::INFINITY;
+        if self.nodes.is_empty() {
+            return;
+        }
+        counters.nodes_visited += 1;
+        let root_bound = region_bound(q, self.bounds.min, self.bounds.max);
+        if root_bound == f64::INFINITY || root_bound > *best {
+            return;
+        }
+        const LEAF: u32 = 1 << 31;
+        let mut stack = WideStack::new();
+        stack.push((0, 0, root_bound));
+        let mut children: [(f64, u32, u32); 8] = [(0.0, 0, 0); 8];
+        while let Some((id, count, entry_bound)) = stack.pop() {
+            if entry_bound > *best {
+                continue;
+            }
+            if id & LEAF != 0 {
+                counters.exact_tests += count as u64;
+                leaf((id & !LEAF) as usize, count as usize, best);
+                continue;
+            }
+            let node = &self.nodes[id as usize];
+            let bounds = region_bounds8(node, q);
+            counters.nodes_visited += u64::from(child_count(node));
+            let mut n = 0;
+            for (c, &b) in bounds.iter().enumerate() {
+                // Empty children and children off the region carry an infinite bound.
+                if b == f32::INFINITY {
+                    continue;
                 }
-                let d = (lo - q.p).max(Vec3A::ZERO).max(q.p - hi);
-                // f32 rounding of the three products and two sums is far below 1e-5.
-                (d.length_squared() * q.scale_sq) as f64 * (1.0 - 1e-5)
-            },
-            leaf,
-        );
+                let b = b as f64 * (1.0 - 1e-5);
+                if b > *best {
+                    continue;
+                }
+                let (id, count) = if node.is_leaf(c) {
+                    let (start, count) = node.child_primitives(c);
+                    (start | LEAF, count)
+                } else {
+                    (node.child_node_index(c), 0)
+                };
+                // Insertion sort, farthest first, so the nearest child is pushed last.
+                let mut k = n;
+                while k > 0 && children[k - 1].0 < b {
+                    children[k] = children[k - 1];
+                    k -= 1;
+                }
+                children[k] = (b, id, count);
+                n += 1;
+            }
+            for &(b, id, count) in &children[..n] {
+                stack.push((id, count, b));
+            }
+        }
     }
 
     /// The wide best-first walk, with child boxes in mesh-local `f32` as decoded from the
@@ -481,7 +583,7 @@ impl WideTree {
 
 /// The wide traversal's stack: inline for the usual depth, spilling to the heap beyond it.
 struct WideStack {
-    inline: [(u32, u32, f64); 128],
+    inline: [(u32, u32, f64); 64],
     len: usize,
     spill: Vec<(u32, u32, f64)>,
 }
@@ -490,7 +592,7 @@ impl WideStack {
     #[inline]
     fn new() -> Self {
         Self {
-            inline: [(0, 0, 0.0); 128],
+            inline: [(0, 0, 0.0); 64],
             len: 0,
             spill: Vec::new(),
         }

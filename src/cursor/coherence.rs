@@ -1,53 +1,58 @@
 //! The coherence cache: the paper's neutral zone, made exact for every kind of entity.
 //!
-//! Three things carry over from one pick to the next:
+//! The paper stores, per element, its distance from the cursor, and recomputes nothing while
+//! the cursor moved less than "the stored distance minus the pick distance". The cache keeps
+//! that idea per entity kind, bounded in size:
 //!
-//! * **Neutral zones of empty kinds.** When a search finds no entity of a kind in the region,
-//!   the cursor also measures its *clearance*: the distance `D` to the nearest entity of that
-//!   kind (searched up to a cap). While the cursor stays within `D − r` of where it was
-//!   measured (`r` = the region's circumradius: `h√3` for a cube, `h` for a sphere), no entity
-//!   of that kind can meet the region, so its trees are not searched at all. This is the
-//!   paper's "no recomputation while the cursor moved less than the stored distance minus the
-//!   pick distance", per kind instead of per element. A cursor hovering in empty space, or
-//!   over faces far from any edge or vertex, skips those searches entirely.
-//! * **A warm start for the winning kind.** The previous winner is evaluated exactly at the
-//!   new position first; if it still meets the region, its distance bounds the tree search
-//!   from the root down, so the search visits only what could beat it.
+//! * **Neutral zones.** After a search of a kind at `c`, the cursor also finds the `K`
+//!   primitives of that kind nearest to `c` (`K` = [`ZONE_PRIMITIVES`]) with their exact
+//!   distances `d_i`, and the distance `D` beyond which every other primitive lies (that of
+//!   the `(K + 1)`-th, or the search cap). While the cursor at `p` stays within `D − r` of `c`
+//!   (`r` = the region's circumradius: `h√3` for a cube, `h` for a sphere), an unlisted
+//!   primitive is farther than `r` from `p` and cannot meet the region; a listed one can only
+//!   if `d_i − |p − c| ≤ r`, and can only beat the best so far if `d_i − |p − c|` is below its
+//!   distance (distances are 1-Lipschitz). So the kind is answered from its list: no tree
+//!   search, and exact computations only for the few listed primitives that could matter. An
+//!   empty list is the paper's neutral zone proper: a cursor hovering in empty space, or over
+//!   faces far from any edge or vertex, skips those kinds at no cost.
+//! * **A warm start** for kinds that still need a tree search: the previous winner is
+//!   evaluated exactly at the new position first; if it still meets the region, its distance
+//!   bounds the search from the root down.
 //!
-//! * **A winner certificate** (topology priority). After a search, the gap `g` between the
-//!   winner's distance and the nearest *other* primitive of its kind is measured. While the
-//!   cursor moves less than `g / 2`, the winner stays strictly nearest (distances are
-//!   1-Lipschitz), so the pick re-evaluates the winner alone: one exact computation and no
-//!   tree search. A haptic stylus at 1 kHz or a hand holding still lives here.
+//! Both are exact: a listed primitive is evaluated with the same function as in a fresh
+//! search, an unlisted one provably cannot meet the region, and a warm start is a genuine
+//! candidate that the search then tries to beat. Results equal fresh picks, always. Zones that
+//! do not pay for themselves (that expire after fewer than two picks, as on a dense surface
+//! where the winner changes every step) back off exponentially, so the cache costs little where
+//! it cannot help.
 //!
-//! All three are exact: a skipped kind provably has nothing in the region, a warm start is a
-//! genuine candidate that the search then tries to beat, and a certified winner provably beats
-//! everything else. Results equal fresh picks, always. Measurements that do not pay for
-//! themselves (zones or certificates that expire after fewer than two picks, as among dense
-//! vertices) back off exponentially, so the cache costs little where it cannot help.
-//!
-//! The clearance is searched up to a cap that follows the cursor (a multiple of its recent step
+//! The lists are searched up to a cap that follows the cursor (a multiple of its recent step
 //! length, at least a few pick distances), so a fast sweep measures farther.
 //!
-//! Scene edits: a new snapshot keeps a neutral zone when the objects whose boxes meet its ball
-//! are the same, at the same revision, as when it was measured. An edit elsewhere does not
-//! touch it; an edit that could matter drops it.
+//! Scene edits: a new snapshot keeps a zone when the objects whose boxes meet its ball are the
+//! same, at the same revision, as when it was measured. An edit elsewhere does not touch it; an
+//! edit that could matter drops it.
 
 use glam::DVec3;
 
 use crate::error::Result;
 use crate::query::{
-    Candidate, EntityKind, FrameCache, Hit, ObjectFrame, PickRequest, QueryFrame, QueryScratch,
-    RegionShape, best_of_kinds_from, candidate_objects, check_position, clearance,
-    clearance_except, compare_hits, finish, inside_objects, interior_hit, kind_passes,
+    Candidate, EntityKind, FrameCache, Hit, NearPrimitive, NearestQuery, PickRequest, QueryFrame,
+    QueryScratch, RegionShape, best_of_kinds_from, candidate_objects, check_position, compare_hits,
+    finish, inside_objects, interior_hit, kind_passes, nearest_primitives, offer, prune_key,
 };
 use crate::scene::{ObjectId, Snapshot};
 
-/// Clearance is searched up to `r + max(CAP_STEPS × recent step, CAP_MIN × h)`. The search is a
-/// nearest-entity search, so a generous cap costs nothing when something is close and makes
-/// the zone last when nothing is.
+/// Zones are searched up to `r + max(CAP_STEPS × recent step, CAP_MIN × h)`. The search is a
+/// nearest-primitives search, so a generous cap costs nothing when something is close and
+/// makes the zone last when nothing is.
 const CAP_STEPS: f64 = 64.0;
 const CAP_MIN: f64 = 8.0;
+
+/// Primitives listed per neutral zone. More make a zone last longer among dense features but
+/// cost more to measure and to scan; among sparse ones (CAD edges and corners, feature lines of
+/// a scan) a handful covers several pick distances.
+pub(crate) const ZONE_PRIMITIVES: usize = 16;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct NearbyObject {
@@ -56,24 +61,18 @@ struct NearbyObject {
     revision: u64,
 }
 
-/// No entity of one kind lies within `clearance` of `centre`.
+/// Around `centre`, the primitives of one kind are `near` (nearest first, with their exact
+/// distances from `centre`) and nothing else within `clearance`.
 #[derive(Clone, Debug)]
 struct NeutralZone {
     centre: DVec3,
     clearance: f64,
+    near: Vec<NearPrimitive>,
     /// The objects whose boxes met the ball when it was measured, by slot.
     objects: Vec<NearbyObject>,
     commit: u64,
-}
-
-/// The winner found at `centre` is strictly nearer than every other primitive of its kind, by
-/// at least `2 × half_gap`.
-#[derive(Clone, Copy, Debug)]
-struct Certificate {
-    kind: EntityKind,
-    centre: DVec3,
-    half_gap: f64,
-    commit: u64,
+    /// The work its measurement took.
+    cost: f64,
 }
 
 /// The last winner, for the warm start.
@@ -92,27 +91,42 @@ pub(crate) struct Coherence {
     scene: Option<u64>,
     request: Option<PickRequest>,
     zones: [Option<NeutralZone>; 3],
-    /// Picks each zone has answered since it was measured.
-    zone_uses: [u32; 3],
-    /// Measurements to skip (and the current back-off length) after zones that paid nothing:
-    /// among dense vertices and edges a zone may not outlive one step, and measuring it would
-    /// only add work.
+    /// Work (see [`work`]) each zone has saved since it was measured: per answered pick, the
+    /// recent cost of a tree search of its kind less the cost of the answer.
+    zone_saved: [f64; 3],
+    /// Recent work of one tree search per kind (a running average).
+    search_work: [f64; 3],
+    /// Measurements to skip (and the current back-off length) after zones that saved less
+    /// than they cost to measure: on a dense surface a zone may not outlive one step, and
+    /// measuring it would only add work.
     backoff: [u32; 3],
     backoff_len: [u32; 3],
-    /// The winner certificate (topology priority), its use count and back-off.
-    certificate: Option<Certificate>,
-    certificate_uses: u32,
-    certificate_backoff: u32,
-    certificate_backoff_len: u32,
+    /// Lists of dropped zones, reused so that measuring does not allocate.
+    spare: Vec<Vec<NearPrimitive>>,
     /// Bumped whenever the face zone changes; the inside set below is valid for one stamp.
     face_zone_stamp: u64,
-    /// Objects containing the cursor, valid while the face zone that was current when they
-    /// were computed still holds (the cursor cannot cross a surface without coming near it).
+    /// Objects containing the cursor, valid while the cursor stays in the part of the face
+    /// zone that was current when they were computed where no face lies (it cannot cross a
+    /// surface there).
     inside: Option<(u64, Vec<u32>)>,
     winner: Option<Winner>,
     last_position: Option<DVec3>,
     step_estimate: Option<f64>,
 }
+
+/// Work done so far in a query, in child-box tests; an exact primitive computation costs
+/// about eight of them (instruction counts of both on the benchmark torus). Used only to
+/// decide whether zones pay for themselves, from counters that do not depend on timing noise.
+fn work(scratch: &QueryScratch) -> f64 {
+    scratch.counters.nodes_visited as f64 + 8.0 * scratch.counters.exact_tests as f64
+}
+
+/// Fixed work of measuring a zone beyond its counted tests (collecting and sorting the
+/// objects twice, setting up their frames), in the units of [`work`].
+const MEASURE_OVERHEAD: f64 = 40.0;
+
+/// Longest back-off, in skipped measurements.
+const MAX_BACKOFF: u32 = 256;
 
 fn kind_index(kind: EntityKind) -> usize {
     match kind {
@@ -129,6 +143,15 @@ fn circumradius(request: &PickRequest) -> f64 {
     }
 }
 
+/// Rounding allowance of the zone tests: the distances are computed in `f64` relative to the
+/// zone's centre and the cursor, far below this.
+fn zone_slack(zone: &NeutralZone, position: DVec3) -> f64 {
+    1e-12 * (zone.centre.abs().max_element() + position.abs().max_element() + 1.0)
+        + 1e-9 * zone.clearance
+}
+
+/// The objects whose boxes meet the ball, by slot. Leaves the candidate objects in `scratch`
+/// as they were: a pick may validate a zone between collecting them and searching them.
 fn nearby_objects(
     snapshot: &Snapshot,
     request: &PickRequest,
@@ -141,9 +164,10 @@ fn nearby_objects(
         pick_distance: radius,
         ..*request
     };
+    let pick_objects = std::mem::take(&mut scratch.objects);
     candidate_objects(snapshot, &ball, &QueryFrame::new(&ball, centre), scratch);
-    let mut objects: Vec<NearbyObject> = scratch
-        .objects
+    let ball_objects = std::mem::replace(&mut scratch.objects, pick_objects);
+    let mut objects: Vec<NearbyObject> = ball_objects
         .iter()
         .filter_map(|&(_, slot)| {
             snapshot.slot(slot).map(|o| NearbyObject {
@@ -163,8 +187,89 @@ impl Coherence {
         *self = Coherence::default();
     }
 
-    /// Whether the neutral zone of `kind` rules it out at `position`.
-    fn zone_excludes(
+    /// The best entity of `kind` meeting the region at `frame`, answered from the kind's
+    /// neutral zone: `Some(best)` (`best` may be `None`: nothing of the kind meets the region)
+    /// while the zone holds, `None` when it does not and the trees must be searched.
+    fn zone_answer<'s>(
+        &mut self,
+        kind: EntityKind,
+        snapshot: &'s Snapshot,
+        request: &PickRequest,
+        frame: &QueryFrame,
+        frames: &mut FrameCache<'s>,
+        scratch: &mut QueryScratch,
+    ) -> Option<Option<Candidate>> {
+        let index = kind_index(kind);
+        let position = frame.position;
+        let zone = self.zones[index].as_ref()?;
+        let moved = zone.centre.distance(position);
+        let slack = zone_slack(zone, position);
+        let r = circumradius(request) * (1.0 + 1e-9);
+        let inside = moved + r + slack < zone.clearance;
+        let valid = inside
+            && (zone.commit == snapshot.commit_number()
+                || nearby_objects(snapshot, request, zone.centre, zone.clearance, scratch)
+                    == zone.objects);
+        if !valid {
+            self.drop_zone(index);
+            return None;
+        }
+        let before = work(scratch);
+        let zone = self.zones[index].as_mut().expect("checked above");
+        zone.commit = snapshot.commit_number();
+        // A listed primitive is at least `d − moved` from the cursor: it can meet the region
+        // only if that is at most r, and beat the best so far only if it is below its distance.
+        let reach = r + moved + slack;
+        let mut best: Option<Candidate> = None;
+        for e in &zone.near {
+            if e.distance > reach {
+                break;
+            }
+            if best.is_some_and(|b| e.distance - moved - slack > b.hit.distance * (1.0 + 1e-9)) {
+                break;
+            }
+            let object = frames.get(snapshot, e.slot, frame);
+            let key = best.map_or(f64::INFINITY, |b| prune_key(b.hit.distance));
+            scratch.counters.exact_tests += 1;
+            if let Some(hit) = object.primitive(frame, kind, e.primitive as usize, key, true) {
+                let candidate = Candidate {
+                    hit,
+                    slot: e.slot,
+                    primitive: e.primitive,
+                };
+                offer(&mut best, request.priority, candidate);
+            }
+        }
+        self.zone_saved[index] += self.search_work[index] - (work(scratch) - before);
+        Some(best)
+    }
+
+    /// Forgets a zone; one that saved less work than its measurement cost lengthens the
+    /// back-off, one that paid resets it.
+    fn drop_zone(&mut self, index: usize) {
+        if let Some(zone) = self.zones[index].take() {
+            let paid = self.zone_saved[index] > zone.cost;
+            self.spare.push(zone.near);
+            if paid {
+                self.backoff_len[index] = 0;
+            } else {
+                self.back_off(index);
+            }
+            if index == 2 {
+                self.face_zone_stamp += 1;
+            }
+        }
+    }
+
+    fn back_off(&mut self, index: usize) {
+        self.backoff_len[index] = (self.backoff_len[index] * 2).clamp(1, MAX_BACKOFF);
+        self.backoff[index] = self.backoff_len[index];
+    }
+
+    /// Measures and stores the neutral zone of `kind` at `position` (after a tree search of
+    /// that kind), unless measuring is backed off. Returns whether it measured (which replaces
+    /// the candidate objects in `scratch`).
+    fn measure_zone(
         &mut self,
         kind: EntityKind,
         snapshot: &Snapshot,
@@ -173,155 +278,63 @@ impl Coherence {
         scratch: &mut QueryScratch,
     ) -> bool {
         let index = kind_index(kind);
-        let Some(zone) = &self.zones[index] else {
-            return false;
-        };
-        let slack = 1e-12 * (zone.centre.abs().max_element() + 1.0) + 1e-9 * zone.clearance;
-        let inside = zone.centre.distance(position) + circumradius(request) * (1.0 + 1e-9) + slack
-            < zone.clearance;
-        let valid = inside
-            && (zone.commit == snapshot.commit_number()
-                || nearby_objects(snapshot, request, zone.centre, zone.clearance, scratch)
-                    == zone.objects);
-        if !valid {
-            self.drop_zone(index);
-            return false;
-        }
-        let zone = self.zones[index].as_mut().expect("checked above");
-        zone.commit = snapshot.commit_number();
-        self.zone_uses[index] += 1;
-        true
-    }
-
-    /// Forgets a zone; one that answered fewer than two picks lengthens the back-off.
-    fn drop_zone(&mut self, index: usize) {
-        if self.zones[index].take().is_some() {
-            if self.zone_uses[index] < 2 {
-                self.backoff_len[index] = (self.backoff_len[index] * 2).clamp(1, 64);
-                self.backoff[index] = self.backoff_len[index];
-            } else {
-                self.backoff_len[index] = 0;
-            }
-            if index == 2 {
-                self.face_zone_stamp += 1;
-            }
-        }
-    }
-
-    /// Measures and stores the neutral zone of `kind` at `position` (after a search found no
-    /// entity of that kind in the region).
-    fn measure_zone(
-        &mut self,
-        kind: EntityKind,
-        snapshot: &Snapshot,
-        request: &PickRequest,
-        position: DVec3,
-        scratch: &mut QueryScratch,
-    ) {
-        let index = kind_index(kind);
         if self.backoff[index] > 0 {
             self.backoff[index] -= 1;
-            return;
-        }
-        let h = request.pick_distance;
-        let step = self.step_estimate.unwrap_or(h * 0.25);
-        let cap = circumradius(request) + (CAP_STEPS * step).max(CAP_MIN * h);
-        let clearance = clearance(snapshot, request, position, kind, cap, scratch);
-        self.zone_uses[index] = 0;
-        if index == 2 {
-            self.face_zone_stamp += 1;
-        }
-        self.zones[index] = if clearance > circumradius(request) * 1.01 {
-            Some(NeutralZone {
-                centre: position,
-                clearance,
-                objects: nearby_objects(snapshot, request, position, clearance, scratch),
-                commit: snapshot.commit_number(),
-            })
-        } else {
-            None
-        };
-    }
-
-    /// Whether the winner certificate of `kind` still holds at `position`.
-    fn certified(&mut self, kind: EntityKind, snapshot: &Snapshot, position: DVec3) -> bool {
-        let Some(c) = &self.certificate else {
             return false;
-        };
-        let holds = c.kind == kind
-            && c.commit == snapshot.commit_number()
-            && c.centre.distance(position) + 1e-12 * (c.centre.abs().max_element() + 1.0)
-                < c.half_gap;
-        if holds {
-            self.certificate_uses += 1;
-        } else {
-            self.drop_certificate();
-        }
-        holds
-    }
-
-    fn drop_certificate(&mut self) {
-        if self.certificate.take().is_some() {
-            if self.certificate_uses < 2 {
-                self.certificate_backoff_len = (self.certificate_backoff_len * 2).clamp(1, 64);
-                self.certificate_backoff = self.certificate_backoff_len;
-            } else {
-                self.certificate_backoff_len = 0;
-            }
-        }
-    }
-
-    /// After a search found `winner`: measures the gap to the nearest other primitive of its
-    /// kind. While the cursor moves less than half the gap, the winner stays strictly nearest
-    /// (distances are 1-Lipschitz), so only the winner itself needs re-evaluating.
-    fn certify(
-        &mut self,
-        kind: EntityKind,
-        winner: &Candidate,
-        snapshot: &Snapshot,
-        request: &PickRequest,
-        position: DVec3,
-        scratch: &mut QueryScratch,
-    ) {
-        self.certificate = None;
-        if self.certificate_backoff > 0 {
-            self.certificate_backoff -= 1;
-            return;
         }
         let h = request.pick_distance;
+        let r = circumradius(request);
         let step = self.step_estimate.unwrap_or(h * 0.25);
-        let d = winner.hit.distance;
-        let cap = d + (CAP_STEPS * step).min(2.0 * h).max(h * 1e-3);
-        let other = clearance_except(
-            snapshot,
-            request,
+        let cap = r + (CAP_STEPS * step).max(CAP_MIN * h);
+        let mut near = self.spare.pop().unwrap_or_default();
+        let before = work(scratch);
+        let query = NearestQuery {
             position,
             kind,
             cap,
-            Some((winner.slot, winner.primitive)),
-            scratch,
-        );
-        let gap = other - d - 1e-9 * other - 1e-12 * (position.abs().max_element() + 1.0);
-        self.certificate_uses = 0;
-        if gap > 0.0 {
-            self.certificate = Some(Certificate {
-                kind,
-                centre: position,
-                half_gap: gap * 0.5,
-                commit: snapshot.commit_number(),
-            });
-        } else {
-            self.certificate_backoff_len = (self.certificate_backoff_len * 2).clamp(1, 64);
-            self.certificate_backoff = self.certificate_backoff_len;
+            k: ZONE_PRIMITIVES,
+        };
+        let clearance = nearest_primitives(snapshot, request, &query, scratch, &mut near);
+        self.zone_saved[index] = 0.0;
+        if index == 2 {
+            self.face_zone_stamp += 1;
         }
+        // A zone that cannot outlast the cursor's next step is not worth keeping.
+        if clearance > r * 1.01 + step.min(h) {
+            self.zones[index] = Some(NeutralZone {
+                centre: position,
+                clearance,
+                near,
+                objects: nearby_objects(snapshot, request, position, clearance, scratch),
+                commit: snapshot.commit_number(),
+                cost: 0.0,
+            });
+            let cost = work(scratch) - before + MEASURE_OVERHEAD;
+            self.zones[index].as_mut().expect("just stored").cost = cost;
+        } else {
+            self.spare.push(near);
+            self.back_off(index);
+        }
+        true
+    }
+
+    /// Records the work of one tree search of `kind`.
+    fn note_search(&mut self, kind: EntityKind, work: f64) {
+        let w = &mut self.search_work[kind_index(kind)];
+        *w = if *w == 0.0 {
+            work
+        } else {
+            0.8 * *w + 0.2 * work
+        };
     }
 
     /// The previous winner re-evaluated at this position, if it still meets the region.
-    fn warm_start(
+    fn warm_start<'s>(
         &self,
-        snapshot: &Snapshot,
+        snapshot: &'s Snapshot,
         frame: &QueryFrame,
         kind: EntityKind,
+        frames: &mut FrameCache<'s>,
     ) -> Option<Candidate> {
         let winner = self.winner.filter(|w| w.kind == kind)?;
         let instance = snapshot
@@ -331,7 +344,7 @@ impl Coherence {
         if instance.mask() & request_mask == 0 {
             return None;
         }
-        let object = ObjectFrame::new(instance, frame);
+        let object = frames.get(snapshot, winner.slot, frame);
         let hit = object.primitive(frame, kind, winner.primitive as usize, f64::INFINITY, true)?;
         Some(Candidate {
             hit,
@@ -367,54 +380,71 @@ impl Coherence {
         let frame = QueryFrame::new(request, position);
         let mut frames = FrameCache::new();
         let (kinds, n, one_kind_at_a_time) = kind_passes(request);
-        let mut skipped_any = false;
+        let mut answered_any = false;
         let mut found: Option<Candidate> = None;
+        // The candidate objects of this position, collected once, on the first tree search (a
+        // zone measurement overwrites them, so each search comes before its measurement).
+        let mut have_objects = false;
         if one_kind_at_a_time {
             for &kind in &kinds[..n] {
-                if self.zone_excludes(kind, snapshot, request, position, scratch) {
-                    skipped_any = true;
-                    continue;
+                if let Some(answer) =
+                    self.zone_answer(kind, snapshot, request, &frame, &mut frames, scratch)
+                {
+                    answered_any = true;
+                    found = answer;
+                } else {
+                    let start = self.warm_start(snapshot, &frame, kind, &mut frames);
+                    if !have_objects {
+                        candidate_objects(snapshot, request, &frame, scratch);
+                        have_objects = true;
+                    }
+                    let before = work(scratch);
+                    found = best_of_kinds_from(
+                        snapshot,
+                        request,
+                        &frame,
+                        &[kind],
+                        scratch,
+                        &mut frames,
+                        start,
+                    );
+                    self.note_search(kind, work(scratch) - before);
+                    if self.measure_zone(kind, snapshot, request, position, scratch) {
+                        have_objects = false;
+                    }
                 }
-                let start = self.warm_start(snapshot, &frame, kind);
-                if let Some(start) = start.filter(|_| self.certified(kind, snapshot, position)) {
-                    // Every other primitive of this kind is provably farther: no search.
-                    skipped_any = true;
-                    found = Some(start);
+                if found.is_some() {
                     break;
                 }
-                candidate_objects(snapshot, request, &frame, scratch);
-                found = best_of_kinds_from(
-                    snapshot,
-                    request,
-                    &frame,
-                    &[kind],
-                    scratch,
-                    &mut frames,
-                    start,
-                );
-                if let Some(winner) = found {
-                    self.certify(kind, &winner, snapshot, request, position, scratch);
-                    break;
-                }
-                self.measure_zone(kind, snapshot, request, position, scratch);
             }
         } else {
+            // One ranking across kinds: kinds whose zones hold are answered from their lists,
+            // the others searched, starting from the best answer so far.
             let mut open = [EntityKind::Vertex; 3];
             let mut m = 0;
             for &kind in &kinds[..n] {
-                if self.zone_excludes(kind, snapshot, request, position, scratch) {
-                    skipped_any = true;
-                } else {
-                    open[m] = kind;
-                    m += 1;
+                match self.zone_answer(kind, snapshot, request, &frame, &mut frames, scratch) {
+                    Some(answer) => {
+                        answered_any = true;
+                        if let Some(c) = answer {
+                            offer(&mut found, request.priority, c);
+                        }
+                    }
+                    None => {
+                        open[m] = kind;
+                        m += 1;
+                    }
                 }
             }
             if m > 0 {
-                candidate_objects(snapshot, request, &frame, scratch);
-                let start = self
+                if let Some(c) = self
                     .winner
-                    .and_then(|w| self.warm_start(snapshot, &frame, w.kind))
-                    .filter(|c| open[..m].contains(&c.hit.kind));
+                    .and_then(|w| self.warm_start(snapshot, &frame, w.kind, &mut frames))
+                {
+                    offer(&mut found, request.priority, c);
+                }
+                candidate_objects(snapshot, request, &frame, scratch);
+                let before = work(scratch);
                 found = best_of_kinds_from(
                     snapshot,
                     request,
@@ -422,16 +452,18 @@ impl Coherence {
                     &open[..m],
                     scratch,
                     &mut frames,
-                    start,
+                    found,
                 );
-                if found.is_none() {
-                    for &kind in &open[..m] {
-                        self.measure_zone(kind, snapshot, request, position, scratch);
-                    }
+                let share = (work(scratch) - before) / m as f64;
+                for &kind in &open[..m] {
+                    self.note_search(kind, share);
+                }
+                for &kind in &open[..m] {
+                    self.measure_zone(kind, snapshot, request, position, scratch);
                 }
             }
         }
-        if skipped_any {
+        if answered_any {
             *cache_hits += 1;
         }
         self.winner = found.and_then(|c| {
@@ -446,11 +478,13 @@ impl Coherence {
             return Ok(Some(finish(snapshot, &frame, candidate)));
         }
         if request.filter.contains(EntityKind::Interior) {
-            // The set of objects containing the cursor only changes when it crosses a surface,
-            // which it cannot do while the face zone holds.
+            // The set of objects containing the cursor only changes when it crosses a surface.
+            // The face zone's ball out to its nearest listed face holds no surface, so every
+            // position in it is inside the same objects.
             let face_zone_holds = request.filter.contains(EntityKind::Face)
                 && self.zones[2].as_ref().is_some_and(|z| {
-                    z.centre.distance(position) + 1e-9 * z.clearance < z.clearance
+                    let empty = z.near.first().map_or(z.clearance, |e| e.distance);
+                    z.centre.distance(position) + zone_slack(z, position) < empty
                 });
             let stamp = self.face_zone_stamp;
             let inside = match &self.inside {

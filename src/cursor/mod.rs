@@ -61,7 +61,8 @@ impl CursorOptions {
 pub struct CursorStats {
     /// Pick calls (point, ray and pick-all).
     pub picks: u64,
-    /// Picks answered from the coherence cache without exact recomputation.
+    /// Picks in which the coherence cache answered at least one entity kind without a tree
+    /// search (from a neutral zone: its listed primitives only, or nothing).
     pub cache_hits: u64,
     /// Exact primitive computations (closest point, overlap, ray–triangle): the paper's
     /// "nearest-point calculations".

@@ -398,7 +398,8 @@ pub struct PickcubeCursorStats {
     /// and candidate lists). A call rejected for a NULL or invalid pointer, handle or
     /// description is not counted.
     pub picks: u64,
-    /// Picks answered from the coherence cache without exact recomputation.
+    /// Picks in which the coherence cache answered at least one entity kind without a tree
+    /// search (from a neutral zone: its listed primitives only, or nothing).
     pub cache_hits: u64,
     /// Exact primitive computations (closest point, overlap, ray-triangle tests).
     pub exact_computations: u64,

@@ -18,9 +18,9 @@ use crate::error::{Error, Result};
 use crate::scene::{MeshId, ObjectId};
 
 pub(crate) use pick::{
-    Candidate, FrameCache, ObjectFrame, QueryFrame, best_of_kinds_from, candidate_objects,
-    clearance, clearance_except, finish, inside_directions, inside_objects, interior_hit,
-    kind_passes,
+    Candidate, FrameCache, NearPrimitive, NearestQuery, ObjectFrame, QueryFrame,
+    best_of_kinds_from, candidate_objects, finish, inside_directions, inside_objects, interior_hit,
+    kind_passes, nearest_primitives, offer, prune_key,
 };
 pub use pick::{QueryScratch, pick, pick_all};
 pub use ray::pick_ray;

@@ -264,7 +264,7 @@ fn skeleton(
 /// Squared distance used to prune the traversal given the best distance so far. The margin
 /// keeps exact ties (which the ranking may still decide by id) inside the search.
 #[inline]
-fn prune_key(distance: f64) -> f64 {
+pub(crate) fn prune_key(distance: f64) -> f64 {
     if distance.is_finite() {
         distance * distance * (1.0 + 1e-9) + f64::MIN_POSITIVE
     } else {
@@ -397,7 +397,7 @@ pub(crate) fn best_of_kinds_from<'s>(
 
 /// Offers `hit` to `best` under the ranking.
 #[inline]
-fn offer(best: &mut Option<Candidate>, priority: Priority, candidate: Candidate) {
+pub(crate) fn offer(best: &mut Option<Candidate>, priority: Priority, candidate: Candidate) {
     let better = match best {
         None => true,
         Some(b) => compare_hits(priority, &candidate.hit, &b.hit) == Ordering::Less,
@@ -898,32 +898,44 @@ pub(crate) fn interior_hit(
     Some(hit)
 }
 
-/// Distance from `position` to the nearest entity of `kind` among the objects visible to the
-/// request, searched up to `cap` (returns `cap` when nothing is closer). The neutral zone of an
-/// empty kind: while the cursor stays within `clearance − r` of `position` (r = the region's
-/// circumradius), no entity of that kind can meet the region.
-pub(crate) fn clearance(
-    snapshot: &Snapshot,
-    request: &PickRequest,
-    position: DVec3,
-    kind: EntityKind,
-    cap: f64,
-    scratch: &mut QueryScratch,
-) -> f64 {
-    clearance_except(snapshot, request, position, kind, cap, None, scratch)
+/// A primitive near a point: its world distance from the point and where it lives.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct NearPrimitive {
+    pub distance: f64,
+    /// Object slot.
+    pub slot: u32,
+    /// Primitive slot in the object's tree of the kind.
+    pub primitive: u32,
 }
 
-/// [`clearance`] ignoring one primitive `(object slot, primitive slot)`: the distance to the
-/// nearest *other* primitive of the kind, which certifies how long a winner stays nearest.
-pub(crate) fn clearance_except(
+/// What [`nearest_primitives`] looks for: the `k` primitives of `kind` nearest to `position`,
+/// within `cap`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct NearestQuery {
+    pub position: DVec3,
+    pub kind: EntityKind,
+    pub cap: f64,
+    pub k: usize,
+}
+
+/// The `k` primitives of the query's kind nearest to its position (among the objects visible
+/// to the request, within the cap), nearest first, written to `out`. Returns the distance
+/// beyond which every other primitive of the kind lies: that of the `(k + 1)`-th nearest, or
+/// the cap when fewer are within it. With `k = 0` this is the distance to the nearest one.
+pub(crate) fn nearest_primitives(
     snapshot: &Snapshot,
     request: &PickRequest,
-    position: DVec3,
-    kind: EntityKind,
-    cap: f64,
-    except: Option<(u32, u32)>,
+    query: &NearestQuery,
     scratch: &mut QueryScratch,
+    out: &mut Vec<NearPrimitive>,
 ) -> f64 {
+    let NearestQuery {
+        position,
+        kind,
+        cap,
+        k,
+    } = *query;
+    out.clear();
     let ball = PickRequest {
         shape: RegionShape::Sphere,
         pick_distance: cap,
@@ -931,9 +943,12 @@ pub(crate) fn clearance_except(
     };
     let frame = QueryFrame::new(&ball, position);
     candidate_objects(snapshot, &ball, &frame, scratch);
-    let mut nearest = cap;
+    // The k + 1 nearest so far, sorted; the last one bounds the search once the list is full.
+    let horizon = |out: &Vec<NearPrimitive>| {
+        if out.len() > k { out[k].distance } else { cap }
+    };
     for &(box_distance_sq, slot) in &scratch.objects {
-        if box_distance_sq > prune_key(nearest) {
+        if box_distance_sq > prune_key(horizon(out)) {
             break;
         }
         let instance = snapshot.slot(slot).expect("candidate slots are live");
@@ -941,7 +956,7 @@ pub(crate) fn clearance_except(
         let Some(tree) = instance.mesh.trees.tree(kind) else {
             continue;
         };
-        let mut key = prune_key(nearest);
+        let mut key = prune_key(horizon(out));
         traverse(
             tree,
             &mut key,
@@ -949,18 +964,26 @@ pub(crate) fn clearance_except(
             |lo, hi| object.distance_bound(lo, hi),
             |first, count, key| {
                 for i in first..first + count {
-                    if except == Some((slot, i as u32)) {
+                    let Some(hit) = object.primitive(&frame, kind, i, *key, false) else {
+                        continue;
+                    };
+                    if hit.distance >= horizon(out) {
                         continue;
                     }
-                    if let Some(hit) = object.primitive(&frame, kind, i, *key, false) {
-                        if hit.distance < nearest {
-                            nearest = hit.distance;
-                            *key = prune_key(nearest);
-                        }
-                    }
+                    let entry = NearPrimitive {
+                        distance: hit.distance,
+                        slot,
+                        primitive: i as u32,
+                    };
+                    let at = out.partition_point(|e| e.distance <= entry.distance);
+                    out.insert(at, entry);
+                    out.truncate(k + 1);
+                    *key = prune_key(horizon(out));
                 }
             },
         );
     }
-    nearest
+    let beyond = horizon(out);
+    out.truncate(k);
+    beyond
 }
