@@ -343,7 +343,10 @@ struct Demo {
             desc.reference = {wire.back()[0], wire.back()[1], wire.back()[2]};
         }
         // The working plane: grid nodes, apparent intersections, and where a ray that misses
-        // the model places the cursor.
+        // the model places the cursor. pickcube also snaps where the ray crosses the plane
+        // in front of the surface it meets, and at the ray's closest approaches to nearby
+        // edges and centres, so a hole's rim and centre snap although the ray meets the far
+        // wall behind them.
         desc.has_working_plane = 1;
         desc.plane_origin = {0, 0, plane_z};
         desc.plane_normal = {0, 0, 1};
@@ -360,25 +363,6 @@ struct Demo {
             std::fprintf(stderr, "freecad_snap: pickcube_cursor_snap_ray failed: %s: %s\n",
                          pickcube_status_string(st), pickcube_last_error_message());
             return r;
-        }
-        // Draft also snaps on the working plane: when the ray's snap is only "near" (or
-        // nothing), for example over a hole whose far wall the ray meets, ask pickcube again
-        // at the point where the ray crosses the working plane and keep a precise answer.
-        const uint32_t near = PICKCUBE_SNAP_NEAR_EDGE | PICKCUBE_SNAP_NEAR_FACE;
-        if ((snap.mode == PICKCUBE_SNAP_NONE || (snap.mode & near)) && std::fabs(d[2]) > 1e-9) {
-            double t = (plane_z - o[2]) / d[2];
-            PickcubeVec3d q = {o[0] + t * d[0], o[1] + t * d[1], plane_z};
-            bool same = snap.mode != PICKCUBE_SNAP_NONE && std::fabs(snap.cursor.z - plane_z) < 1e-9;
-            PickcubeSnap on_plane;
-            if (t > 0 && !same) {
-                st = pickcube_cursor_snap(cursor, scene, q, &desc, &on_plane);
-                if (st != PICKCUBE_OK) {
-                    std::fprintf(stderr, "freecad_snap: pickcube_cursor_snap failed: %s: %s\n",
-                                 pickcube_status_string(st), pickcube_last_error_message());
-                } else if (on_plane.mode != PICKCUBE_SNAP_NONE && !(on_plane.mode & near)) {
-                    snap = on_plane;
-                }
-            }
         }
         if (snap.mode == PICKCUBE_SNAP_NONE) return r;
         r.mode = mode_info(snap.mode);

@@ -819,8 +819,164 @@ fn snap_ray_places_the_cursor_on_the_surface_then_snaps() {
         )
         .unwrap()
         .unwrap();
+    // The ray passes 0.15 from the hole's bottom centre (5, 5, 0) in front of the plane.
+    assert_eq!(s.mode, SnapMode::Center);
+    assert_close(s.point, DVec3::new(5.0, 5.0, 0.0), 1e-5);
+    assert_close(s.cursor, DVec3::new(5.0, 5.0, -1.0), 1e-9);
+    // Without centres: the grid node where the ray crosses the plane.
+    let grid_only = SnapDesc {
+        modes: modes(&[SnapMode::Grid, SnapMode::NearFace]),
+        ..wp
+    };
+    let s = c
+        .snap_ray(
+            &snapshot,
+            &Ray::new(DVec3::new(5.0, 0.0, 30.0), DVec3::new(0.0, 5.0, -31.0)),
+            &grid_only,
+            &mut ctx,
+        )
+        .unwrap()
+        .unwrap();
     assert_eq!(s.mode, SnapMode::Grid);
     assert_close(s.point, DVec3::new(5.0, 5.0, -1.0), 1e-9);
+}
+
+/// The plate with a hole (object 1) over a floor square at z = -1 (object 2).
+fn plate_over_floor() -> Arc<Snapshot> {
+    let (pts, tris) = plate_with_hole(16);
+    let mut scene = Scene::new();
+    let plate = add_mesh(&mut scene, &pts, &tris, None);
+    let floor_pts = [
+        DVec3::new(-5.0, -5.0, -1.0),
+        DVec3::new(15.0, -5.0, -1.0),
+        DVec3::new(15.0, 15.0, -1.0),
+        DVec3::new(-5.0, 15.0, -1.0),
+    ];
+    let floor = add_mesh(&mut scene, &floor_pts, &[0, 1, 2, 0, 2, 3], None);
+    scene.add_object(plate, DAffine3::IDENTITY, 1).unwrap();
+    scene.add_object(floor, DAffine3::IDENTITY, 2).unwrap();
+    scene.commit()
+}
+
+/// A ray from 20 units back through `through` along `dir`, and a perspective camera on it.
+fn camera_ray(through: DVec3, dir: DVec3) -> (Ray, SnapCamera) {
+    let dir = dir.normalize();
+    let eye = through - dir * 20.0;
+    let up = if dir.z.abs() > 0.9 {
+        DVec3::Y
+    } else {
+        DVec3::Z
+    };
+    let camera = SnapCamera {
+        view_projection: perspective_gl(0.8, 1.0, 0.1, 200.0) * look_at(eye, through, up),
+        viewport: DVec2::new(1000.0, 1000.0),
+    };
+    (Ray::new(eye, dir), camera)
+}
+
+#[test]
+fn ray_over_a_hole_seen_obliquely_snaps_to_its_centre_and_rim() {
+    let snapshot = plate_over_floor();
+    let pixels = |camera: SnapCamera, modes: SnapModes| SnapDesc {
+        modes,
+        tolerance: 8.0,
+        tolerance_unit: ToleranceUnit::Pixels,
+        camera: Some(camera),
+        ..SnapDesc::default()
+    };
+    // Through the hole's top centre at about 37° below the horizontal: the ray meets the hole
+    // wall at (7, 5, 0.5), 2.5 units behind the centre, but the centre is under the mouse.
+    let (ray, camera) = camera_ray(DVec3::new(5.0, 5.0, 2.0), DVec3::new(1.0, 0.0, -0.75));
+    let desc = pixels(camera, SnapModes::ALL);
+    let mut ctx = SnapContext::new();
+    let mut c = cursor();
+    let s = c
+        .snap_ray(&snapshot, &ray, &desc, &mut ctx)
+        .unwrap()
+        .unwrap();
+    assert_eq!(s.mode, SnapMode::Center);
+    assert_close(s.point, DVec3::new(5.0, 5.0, 2.0), 1e-5);
+    assert!(s.distance < 1e-5, "{}", s.distance);
+    // The cursor is still where the ray meets the wall; a point snap there sees only the wall.
+    assert_close(s.cursor, DVec3::new(7.0, 5.0, 0.5), 1e-9);
+    let there = c
+        .snap(&snapshot, s.cursor, &desc, &mut ctx)
+        .unwrap()
+        .unwrap();
+    assert_eq!(there.mode, SnapMode::NearFace);
+
+    // At 45° past the rim point (7, 5, 2) through the hole onto the floor, CENTER off: the
+    // rim's 0° point, 0.035 from the ray, 4.3 units in front of the floor point the ray meets
+    // (the rim is one closed edge: no vertex there).
+    let (ray, camera) = camera_ray(DVec3::new(6.95, 5.0, 2.0), DVec3::new(-1.0, 0.0, -1.0));
+    let no_center =
+        SnapModes::from_bits(SnapModes::ALL.bits() & !(SnapMode::Center as u32)).unwrap();
+    let desc = pixels(camera, no_center);
+    let s = c
+        .snap_ray(&snapshot, &ray, &desc, &mut ctx)
+        .unwrap()
+        .unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Angle, 0));
+    assert_close(s.point, DVec3::new(7.0, 5.0, 2.0), 1e-5);
+    assert!(
+        (s.distance - 0.05 / 2f64.sqrt()).abs() < 1e-5,
+        "{}",
+        s.distance
+    );
+    assert_close(s.cursor, DVec3::new(3.95, 5.0, -1.0), 1e-9);
+    assert_eq!(s.hits[0].unwrap().user_data, 1);
+    let there = c
+        .snap(&snapshot, s.cursor, &desc, &mut ctx)
+        .unwrap()
+        .unwrap();
+    assert_eq!(there.mode, SnapMode::NearFace);
+    assert_eq!(there.hits[0].unwrap().user_data, 2);
+    // A rim vertex: the hole's outer corner ring has vertices; aim past the plate's corner
+    // (10, 10, 2) at the floor: ENDPOINT.
+    let (corner_ray, corner_camera) =
+        camera_ray(DVec3::new(10.03, 10.02, 2.0), DVec3::new(-0.3, -0.2, -1.0));
+    let s = c
+        .snap_ray(
+            &snapshot,
+            &corner_ray,
+            &pixels(corner_camera, no_center),
+            &mut ctx,
+        )
+        .unwrap()
+        .unwrap();
+    assert_eq!(s.mode, SnapMode::Endpoint);
+    assert_close(s.point, DVec3::new(10.0, 10.0, 2.0), 1e-9);
+    // Only near modes: the nearest rim point, on the ray.
+    let desc = pixels(camera, modes(&[SnapMode::NearEdge, SnapMode::NearFace]));
+    let mut out = Vec::new();
+    let s = pickcube::snap::snap_ray_candidates(
+        &snapshot,
+        &desc,
+        &ray,
+        &mut ctx,
+        &mut Default::default(),
+        &mut out,
+    )
+    .unwrap()
+    .unwrap();
+    assert_eq!(s.mode, SnapMode::NearEdge);
+    assert!(
+        s.distance < 0.036,
+        "the ray passes by the rim: {}",
+        s.distance
+    );
+    let r = (s.point.truncate() - DVec2::new(5.0, 5.0)).length();
+    assert!(r > 1.98 && r < 2.0 + 1e-9, "{r}");
+    assert!((s.point.z - 2.0).abs() < 1e-12);
+    // The floor below is a candidate too, but near never beats ... near: the rim is nearer.
+    assert!(out.iter().any(|c| c.mode == SnapMode::NearFace));
+    // The oracle agrees.
+    let mut slow = Vec::new();
+    let b =
+        pickcube::snap::snap_ray_brute_force(&snapshot, &desc, &ray, &mut ctx, false, &mut slow)
+            .unwrap();
+    assert_eq!(Some(s), b);
+    assert!(same_candidates(&out, &slow));
 }
 
 #[test]
@@ -1149,6 +1305,52 @@ proptest! {
             // Advance both states the same way.
             let a = pickcube::snap::snap(&snapshot, &desc, p, &mut fast_ctx, &mut counters).unwrap();
             let b = snap_brute_force(&snapshot, &desc, p, &mut slow_ctx, true, &mut slow).unwrap();
+            prop_assert_eq!(a, b);
+            prop_assert_eq!(
+                fast_ctx.hover_history().collect::<Vec<_>>(),
+                slow_ctx.hover_history().collect::<Vec<_>>()
+            );
+        }
+    }
+
+    #[test]
+    fn accelerated_ray_snap_equals_brute_force(
+        scene_desc in scene_strategy(),
+        desc in desc_strategy(),
+        rays in prop::collection::vec(
+            (near_grid_point(), (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0)),
+            1..5,
+        ),
+        special in prop::collection::vec(point_strategy(), 0..4),
+    ) {
+        let Some((scene, objects)) = build(&scene_desc) else {
+            return Ok(());
+        };
+        let mut scene = scene;
+        let snapshot = scene.commit();
+        let mut fast_ctx = SnapContext::new();
+        let mut slow_ctx = SnapContext::new();
+        fast_ctx.special_points.set(objects[0], &special).unwrap();
+        slow_ctx.special_points.set(objects[0], &special).unwrap();
+        let (mut fast, mut slow) = (Vec::new(), Vec::new());
+        let mut counters = Default::default();
+        for (through, (x, y, z)) in rays {
+            let dir = DVec3::new(x, y, z);
+            if dir.length() < 0.1 {
+                continue;
+            }
+            // From outside the scene through a point near the geometry.
+            let ray = Ray::new(through - dir.normalize() * 8.0, dir);
+            let a = pickcube::snap::snap_ray_candidates(&snapshot, &desc, &ray, &mut fast_ctx, &mut counters, &mut fast).unwrap();
+            let b = pickcube::snap::snap_ray_brute_force(&snapshot, &desc, &ray, &mut slow_ctx, false, &mut slow).unwrap();
+            prop_assert!(same_candidates(&fast, &slow), "ray {ray:?}:\nfast {fast:#?}\nslow {slow:#?}");
+            prop_assert_eq!(a, b);
+            for c in &fast {
+                prop_assert!(c.distance <= desc.tolerance * (1.0 + desc.hysteresis));
+                prop_assert!(desc.modes.contains(c.mode));
+            }
+            let a = pickcube::snap::snap_ray(&snapshot, &desc, &ray, &mut fast_ctx, &mut counters).unwrap();
+            let b = pickcube::snap::snap_ray_brute_force(&snapshot, &desc, &ray, &mut slow_ctx, true, &mut slow).unwrap();
             prop_assert_eq!(a, b);
             prop_assert_eq!(
                 fast_ctx.hover_history().collect::<Vec<_>>(),

@@ -526,7 +526,8 @@ namespace Pickcube.Native
         /// </summary>
         public PickcubeVec3d point;
         /// <summary>
-        /// Distance from the cursor to `point`, world units.
+        /// Distance from the cursor to `point`, world units; for `pickcube_cursor_snap_ray()`
+        /// the distance from the ray's sight segment.
         /// </summary>
         public double distance;
         /// <summary>
@@ -572,7 +573,8 @@ namespace Pickcube.Native
         /// </summary>
         public double guide_radius;
         /// <summary>
-        /// The cursor position the snap was computed for (for a ray: where the ray placed it).
+        /// The cursor position the snap was computed for (for a ray: where the ray placed it, see
+        /// `pickcube_cursor_snap_ray()`).
         /// </summary>
         public PickcubeVec3d cursor;
         /// <summary>
@@ -1462,12 +1464,21 @@ namespace Pickcube.Native
         public static extern int pickcube_cursor_snap(IntPtr cursor, IntPtr scene, PickcubeVec3d position, PickcubeSnapDesc* desc, PickcubeSnap* @out);
 
         /// <summary>
-        /// Snaps where a camera ray points (desktop mouse snapping): the cursor is placed where the
-        /// ray first meets a surface, else where it crosses the working plane (if given), else at the
-        /// nearest vertex or edge point within the tolerance of the ray; then it snaps there like
-        /// `pickcube_cursor_snap()` (a pixel tolerance is converted at that depth).
-        /// `out-&gt;cursor` is that position. A ray that places no cursor, or no snap there, is
-        /// `PICKCUBE_OK` with `out-&gt;mode == PICKCUBE_SNAP_NONE` and every other field zero.
+        /// Snaps where a camera ray points (desktop mouse snapping). The entities that count are
+        /// those close to the *ray*: over a hole seen obliquely, the hole's rim and centre are right
+        /// under the mouse although the ray meets the far wall or the floor behind. The call snaps
+        /// like `pickcube_cursor_snap()` at several positions on the ray and merges the candidates:
+        /// the primary position (where the ray first meets a surface, else where it crosses the
+        /// working plane, if given, else the nearest vertex or edge point within the tolerance of the
+        /// ray), the working-plane crossing in front of it, and the ray's closest approaches to the
+        /// vertices, edges, circle centres, midpoints, face centroids and special points within the
+        /// tolerance of the ray (the 16 front-most). The ray up to the surface point plus the
+        /// tolerance there is the sight segment (geometry behind the surface is hidden); each
+        /// candidate's `distance` is from the sight segment, and it counts when that is within the
+        /// tolerance at its depth (a pixel tolerance is converted there). Then the ranking of
+        /// `PickcubeSnapDesc` decides. `out-&gt;cursor` is the primary position and `out-&gt;tolerance`
+        /// the tolerance there. A ray that finds nothing is `PICKCUBE_OK` with
+        /// `out-&gt;mode == PICKCUBE_SNAP_NONE` and every other field zero.
         ///
         /// Threading, state and allocation as `pickcube_cursor_snap()`.
         ///

@@ -542,7 +542,8 @@ pub struct PickcubeSnap {
     pub index: u32,
     /// The snapped point.
     pub point: PickcubeVec3d,
-    /// Distance from the cursor to `point`, world units.
+    /// Distance from the cursor to `point`, world units; for `pickcube_cursor_snap_ray()`
+    /// the distance from the ray's sight segment.
     pub distance: f64,
     /// `PICKCUBE_SNAP_RULE_*`: the rule that put the winner ahead of the runner-up.
     pub rule: u32,
@@ -565,7 +566,8 @@ pub struct PickcubeSnap {
     pub guide_normal: PickcubeVec3d,
     /// Circle guide: radius. Otherwise zero.
     pub guide_radius: f64,
-    /// The cursor position the snap was computed for (for a ray: where the ray placed it).
+    /// The cursor position the snap was computed for (for a ray: where the ray placed it, see
+    /// `pickcube_cursor_snap_ray()`).
     pub cursor: PickcubeVec3d,
     /// The tolerance used, in world units (a pixel tolerance converted at the cursor).
     pub tolerance: f64,

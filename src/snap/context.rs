@@ -121,6 +121,7 @@ pub struct SnapContext {
     last_winner: Option<SnapIdentity>,
     pub(crate) gathered: Gathered,
     pub(crate) candidates: Vec<super::SnapCandidate>,
+    pub(crate) ray_found: Vec<super::SnapCandidate>,
 }
 
 impl std::fmt::Debug for SnapContext {
@@ -152,6 +153,7 @@ impl SnapContext {
             last_winner: None,
             gathered: Gathered::default(),
             candidates: Vec::new(),
+            ray_found: Vec::new(),
         }
     }
 

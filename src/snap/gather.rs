@@ -567,7 +567,7 @@ fn first_surface_point(
     ray: &Ray,
     object_mask: u32,
     counters: &mut TraversalCounters,
-) -> Option<DVec3> {
+) -> Option<f64> {
     let dir = ray.direction.normalize();
     let t_max = ray.max_distance;
     let origin = ray.origin;
@@ -624,28 +624,66 @@ fn first_surface_point(
     );
     counters.nodes_visited += inner.nodes_visited;
     counters.exact_tests += inner.exact_tests;
-    found.then(|| origin + dir * best_t)
+    found.then_some(best_t)
 }
 
-pub(crate) fn ray_position(
+/// First surface point along a ray by brute force: every triangle of every visible object,
+/// with the same arithmetic as [`first_surface_point`].
+fn first_surface_point_brute_force(
+    snapshot: &Snapshot,
+    ray: &Ray,
+    object_mask: u32,
+) -> Option<f64> {
+    let dir = ray.direction.normalize();
+    let origin = ray.origin;
+    let mut best: Option<f64> = None;
+    for instance in snapshot.objects() {
+        if instance.mask & object_mask == 0 {
+            continue;
+        }
+        let lo = instance.from_world.transform_point3(origin);
+        let ld = instance.from_world.transform_vector3(dir);
+        let mesh = &instance.mesh;
+        let p = |j: u32| mesh.positions[j as usize].as_dvec3();
+        for t3 in &mesh.trees.face_corners {
+            let limit = best.unwrap_or(ray.max_distance);
+            if let Some(t) = geom::ray_triangle(lo, ld, p(t3[0]), p(t3[1]), p(t3[2]), 0.0, limit) {
+                if best.is_none_or(|b| t < b) {
+                    best = Some(t);
+                }
+            }
+        }
+    }
+    best
+}
+
+/// Where a snap ray places the cursor (see [`super::snap_ray_position`]) and, when that is a
+/// surface point, its depth along the ray.
+pub(crate) fn ray_position_with(
     snapshot: &Snapshot,
     desc: &SnapDesc,
     ray: &Ray,
     counters: &mut TraversalCounters,
-) -> Result<Option<DVec3>> {
+    brute_force: bool,
+) -> Result<Option<(DVec3, Option<f64>)>> {
     desc.validate()?;
     ray.validate()?;
-    if let Some(p) = first_surface_point(snapshot, ray, desc.object_mask, counters) {
-        return Ok(Some(p));
-    }
     let dir = ray.direction.normalize();
+    let surface = if brute_force {
+        first_surface_point_brute_force(snapshot, ray, desc.object_mask)
+    } else {
+        first_surface_point(snapshot, ray, desc.object_mask, counters)
+    };
+    if let Some(t) = surface {
+        return Ok(Some((ray.origin + dir * t, Some(t))));
+    }
     if let Some(wp) = &desc.working_plane {
         let (_, _, n) = wp.axes();
         let denom = dir.dot(n);
         if denom.abs() > 1e-12 {
             let t = (wp.origin - ray.origin).dot(n) / denom;
             if t >= 0.0 && t <= ray.max_distance {
-                return Ok(Some(ray.origin + dir * t));
+                return Ok(Some((ray.origin + dir * t, None)));
             }
         }
     }
@@ -677,11 +715,24 @@ pub(crate) fn ray_position(
         ..PickRequest::default()
     };
     let mut scratch = crate::query::QueryScratch::default();
-    let hit = crate::query::pick_ray(snapshot, &request, ray, &mut scratch)?;
+    let hit = if brute_force {
+        crate::oracle::pick_ray(snapshot, &request, ray)?
+    } else {
+        crate::query::pick_ray(snapshot, &request, ray, &mut scratch)?
+    };
     counters.nodes_visited += scratch.counters.nodes_visited;
     counters.exact_tests += scratch.counters.exact_tests;
     Ok(hit.and_then(|h| {
         let tol = desc.world_tolerance(h.point).ok()?;
-        (h.distance <= tol).then_some(h.point)
+        (h.distance <= tol).then_some((h.point, None))
     }))
+}
+
+pub(crate) fn ray_position(
+    snapshot: &Snapshot,
+    desc: &SnapDesc,
+    ray: &Ray,
+    counters: &mut TraversalCounters,
+) -> Result<Option<DVec3>> {
+    Ok(ray_position_with(snapshot, desc, ray, counters, false)?.map(|p| p.0))
 }

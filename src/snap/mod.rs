@@ -40,6 +40,32 @@
 //! Every candidate lies within the tolerance of the cursor (world distance from the cursor to
 //! the snapped point); see [`SnapMode`] for what each mode produces.
 //!
+//! # Ray snaps
+//!
+//! [`snap_ray`] snaps where a camera ray points. The entities that matter are those close to
+//! the *ray*, not to one point on it: over a hole seen obliquely the ray meets the far wall
+//! (or the floor behind), while the hole's rim and centre, right under the mouse on screen,
+//! lie far from that point in 3D. So a ray snap runs the point snap at several positions on
+//! the ray and merges what they find:
+//! 1. the primary position [`snap_ray_position`]: where the ray first meets a surface, else
+//!    where it crosses the working plane, else the nearest vertex or edge point near the ray;
+//! 2. where the ray crosses the working plane, if that is in front of the sight end;
+//! 3. the ray's closest approaches to the vertices, edges (per edge, its segment nearest the
+//!    ray), snap features (circle centres, midpoints, face centroids) and special points that
+//!    come within the tolerance of the ray, the front-most [`MAX_RAY_SNAP_POSITIONS`]
+//!    distinct ones.
+//!
+//! The *sight segment* is the ray from its origin up to the surface point plus the tolerance
+//! there (the whole ray when no surface is met): geometry behind the surface is hidden. Each
+//! candidate's `distance` is its distance from the sight segment, and it is kept when that
+//! distance is within the tolerance at its depth (in pixels with a camera: converted at the
+//! candidate's foot on the ray; the previous winner within the hysteresis radius). Of the
+//! candidates with the same mode, entities and index found at several positions, the one
+//! nearest the ray is kept. Then the single ranking below decides; with a pixel tolerance a
+//! nearer entity has the smaller world distance for the same screen distance, so front-most
+//! wins among equals. The brute-force oracle [`snap_ray_brute_force`] follows the same
+//! definition.
+//!
 //! # Ranking
 //!
 //! [`compare_candidates`] is the single ranking function; the brute-force oracle
@@ -63,6 +89,7 @@ mod candidates;
 mod context;
 mod features;
 mod gather;
+mod ray;
 
 use std::cmp::Ordering;
 
@@ -75,6 +102,7 @@ use crate::scene::Snapshot;
 
 pub use candidates::{MAX_INTERSECTION_PRIMITIVES, SNAP_ANGLES_DEGREES};
 pub use context::{EdgeCircle, HOVER_HISTORY, SnapContext, SnapPoints};
+pub use ray::MAX_RAY_SNAP_POSITIONS;
 
 /// Number of snap modes (including the ORTHO and POLAR constraints).
 ///
@@ -419,6 +447,12 @@ impl SnapCamera {
     /// [`crate::ErrorKind::InvalidArgument`] for a non-finite or singular matrix, a
     /// non-positive viewport, or a position behind the camera (clip `w ≤ 0`).
     pub fn world_size(&self, position: DVec3, pixels: f64) -> Result<f64> {
+        self.check()?;
+        self.world_size_with(&self.view_projection.inverse(), position, pixels)
+    }
+
+    /// The checks of [`SnapCamera::world_size`] that do not depend on the position.
+    pub(crate) fn check(&self) -> Result<()> {
         let m = self.view_projection;
         if !m.is_finite() {
             return Err(Error::invalid("snap camera: view_projection is not finite"));
@@ -436,6 +470,18 @@ impl SnapCamera {
                 "snap camera: view_projection is singular (determinant {det:e})"
             )));
         }
+        Ok(())
+    }
+
+    /// [`SnapCamera::world_size`] with the inverse matrix given (computed once per call).
+    pub(crate) fn world_size_with(
+        &self,
+        inverse: &DMat4,
+        position: DVec3,
+        pixels: f64,
+    ) -> Result<f64> {
+        let m = self.view_projection;
+        let vp = self.viewport;
         let clip = m * position.extend(1.0);
         if !(clip.w > 0.0) {
             return Err(Error::invalid(format!(
@@ -444,9 +490,8 @@ impl SnapCamera {
             )));
         }
         let ndc = clip.truncate() / clip.w;
-        let inverse = m.inverse();
         let unproject = |n: DVec3| {
-            let w: DVec4 = inverse * n.extend(1.0);
+            let w: DVec4 = *inverse * n.extend(1.0);
             w.truncate() / w.w
         };
         let dx = unproject(ndc + DVec3::new(2.0 * pixels / vp.x, 0.0, 0.0)) - position;
@@ -674,7 +719,7 @@ pub struct SnapCandidate {
     pub mode: SnapMode,
     /// The snapped point, world space.
     pub point: DVec3,
-    /// Distance from the cursor to `point`, world units.
+    /// Distance from the cursor to `point`, world units (ray snaps: from the sight segment).
     pub distance: f64,
     /// Up to two entities involved (first, second). Their `point` is the entity's point
     /// nearest to the snapped point; `distance` is from the cursor to that point.
@@ -698,7 +743,7 @@ pub struct Snap {
     pub point: DVec3,
     /// The mode that won.
     pub mode: SnapMode,
-    /// Distance from the cursor, world units.
+    /// Distance from the cursor, world units (ray snaps: from the sight segment).
     pub distance: f64,
     /// Up to two entities involved.
     pub hits: [Option<Hit>; 2],
@@ -708,9 +753,10 @@ pub struct Snap {
     pub guide: SnapGuide,
     /// The rule that put it ahead of the runner-up.
     pub rule: SnapRule,
-    /// The cursor position the snap was computed for (the surface or plane point for rays).
+    /// The cursor position the snap was computed for (ray snaps: the primary position, the
+    /// surface or plane point, or the front-most snap position when there is none).
     pub cursor: DVec3,
-    /// The tolerance used, world units.
+    /// The tolerance used, world units (ray snaps: at [`Snap::cursor`]).
     pub tolerance: f64,
     /// How many candidates there were.
     pub candidate_count: u32,
@@ -845,6 +891,31 @@ enum Gathering {
     BruteForce,
 }
 
+/// Gathers and generates the candidates around one position (unranked, appended to `out`);
+/// `hovered` receives the hovered straight edges, nearest first.
+#[allow(clippy::too_many_arguments)]
+fn collect(
+    snapshot: &Snapshot,
+    desc: &SnapDesc,
+    position: DVec3,
+    tolerance: f64,
+    ctx: &mut SnapContext,
+    counters: &mut crate::bvh::TraversalCounters,
+    gathering: Gathering,
+    out: &mut Vec<SnapCandidate>,
+    hovered: &mut Vec<(crate::scene::ObjectId, u32)>,
+) {
+    let margin = tolerance * desc.hysteresis;
+    let setup = candidates::Setup::new(desc, position, tolerance, margin);
+    let mut gathered = std::mem::take(&mut ctx.gathered);
+    match gathering {
+        Gathering::Accelerated => gather::gather(snapshot, &setup, ctx, counters, &mut gathered),
+        Gathering::BruteForce => gather::gather_brute_force(snapshot, &setup, ctx, &mut gathered),
+    }
+    candidates::generate(snapshot, &setup, ctx, &gathered, out, hovered);
+    ctx.gathered = gathered;
+}
+
 /// The shared procedure: gather, generate, rank, update the context state.
 #[allow(clippy::too_many_arguments)]
 fn run(
@@ -861,19 +932,21 @@ fn run(
     desc.validate()?;
     out.clear();
     let tolerance = desc.world_tolerance(position)?;
-    let margin = tolerance * desc.hysteresis;
-    let setup = candidates::Setup::new(desc, position, tolerance, margin);
-    let mut gathered = std::mem::take(&mut ctx.gathered);
-    match gathering {
-        Gathering::Accelerated => gather::gather(snapshot, &setup, ctx, counters, &mut gathered),
-        Gathering::BruteForce => gather::gather_brute_force(snapshot, &setup, ctx, &mut gathered),
-    }
     let mut hovered = Vec::new();
-    candidates::generate(snapshot, &setup, ctx, &gathered, out, &mut hovered);
-    ctx.gathered = gathered;
+    collect(
+        snapshot,
+        desc,
+        position,
+        tolerance,
+        ctx,
+        counters,
+        gathering,
+        out,
+        &mut hovered,
+    );
     let policy = RankingPolicy {
         priority: desc.priority,
-        hysteresis_margin: margin,
+        hysteresis_margin: tolerance * desc.hysteresis,
     };
     rank_candidates(&policy, out);
     let result = out
@@ -881,6 +954,105 @@ fn run(
         .map(|w| to_snap(w, position, tolerance, out.len()));
     if update_state {
         ctx.remember(out.first().map(SnapIdentity::of), &hovered);
+    }
+    Ok(result)
+}
+
+/// The ray procedure: snap positions along the ray, candidates at each, merged and measured
+/// from the sight segment, ranked by [`compare_candidates`].
+#[allow(clippy::too_many_arguments)]
+fn run_ray(
+    snapshot: &Snapshot,
+    desc: &SnapDesc,
+    ray: &Ray,
+    ctx: &mut SnapContext,
+    counters: &mut crate::bvh::TraversalCounters,
+    gathering: Gathering,
+    update_state: bool,
+    out: &mut Vec<SnapCandidate>,
+) -> Result<Option<Snap>> {
+    desc.validate()?;
+    ray.validate()?;
+    if let (ToleranceUnit::Pixels, Some(camera)) = (desc.tolerance_unit, &desc.camera) {
+        camera.check()?;
+    }
+    out.clear();
+    let brute_force = gathering == Gathering::BruteForce;
+    let primary = ray::primary(snapshot, desc, ray, counters, brute_force)?;
+    let primary = match primary {
+        Some((p, surface)) => {
+            let tolerance = desc.world_tolerance(p)?;
+            Some((p, tolerance, surface))
+        }
+        None => None,
+    };
+    let sight = ray::sight(
+        desc,
+        ray,
+        primary.and_then(|(_, tol, t)| t.map(|t| (t, tol))),
+    );
+    let mut positions: Vec<(DVec3, f64)> = Vec::new();
+    if let Some((p, tol, _)) = primary {
+        positions.push((p, tol));
+    }
+    let mut more = Vec::new();
+    more.extend(ray::plane_crossing(desc, &sight, ray.max_distance));
+    more.extend(ray::positions(
+        snapshot,
+        desc,
+        ctx,
+        &sight,
+        counters,
+        brute_force,
+    ));
+    for p in more {
+        if positions.iter().any(|(q, _)| *q == p) {
+            continue;
+        }
+        if let Ok(tol) = desc.world_tolerance(p) {
+            positions.push((p, tol));
+        }
+    }
+    let mut found = std::mem::take(&mut ctx.ray_found);
+    found.clear();
+    let mut hovered_all: Vec<(crate::scene::ObjectId, u32)> = Vec::new();
+    let mut hovered = Vec::new();
+    for &(p, tol) in &positions {
+        collect(
+            snapshot,
+            desc,
+            p,
+            tol,
+            ctx,
+            counters,
+            gathering,
+            &mut found,
+            &mut hovered,
+        );
+        for e in &hovered {
+            if !hovered_all.contains(e) {
+                hovered_all.push(*e);
+            }
+        }
+    }
+    ray::merge(&sight, &found, out);
+    ctx.ray_found = found;
+    let Some(&(cursor, tolerance)) = positions.first() else {
+        if update_state {
+            ctx.remember(None, &[]);
+        }
+        return Ok(None);
+    };
+    let policy = RankingPolicy {
+        priority: desc.priority,
+        hysteresis_margin: tolerance * desc.hysteresis,
+    };
+    rank_candidates(&policy, out);
+    let result = out
+        .first()
+        .map(|w| to_snap(w, cursor, tolerance, out.len()));
+    if update_state {
+        ctx.remember(out.first().map(SnapIdentity::of), &hovered_all);
     }
     Ok(result)
 }
@@ -982,8 +1154,13 @@ pub fn snap_ray_position(
     gather::ray_position(snapshot, desc, ray, counters)
 }
 
-/// Snaps where a camera ray points: the cursor is placed by [`snap_ray_position`], then
-/// [`snap`] runs there (a pixel tolerance is converted at that depth).
+/// Snaps where a camera ray points (see "Ray snaps" in the module docs): the point snap runs
+/// at the ray's snap positions (the cursor placed by [`snap_ray_position`], the working-plane
+/// crossing in front of it, the closest approaches to nearby entities) and the candidates are
+/// measured from the ray. [`Snap::cursor`] is the first of those positions (the surface point
+/// when the ray meets a surface) and [`Snap::tolerance`] the tolerance there.
+///
+/// Updates the context's hover history and previous winner like [`snap`].
 ///
 /// # Errors
 /// As [`snap_ray_position`] and [`snap`].
@@ -994,11 +1171,73 @@ pub fn snap_ray(
     ctx: &mut SnapContext,
     counters: &mut crate::bvh::TraversalCounters,
 ) -> Result<Option<Snap>> {
-    desc.validate()?;
-    match snap_ray_position(snapshot, desc, ray, counters)? {
-        Some(position) => snap(snapshot, desc, position, ctx, counters),
-        None => Ok(None),
-    }
+    let mut out = std::mem::take(&mut ctx.candidates);
+    let r = run_ray(
+        snapshot,
+        desc,
+        ray,
+        ctx,
+        counters,
+        Gathering::Accelerated,
+        true,
+        &mut out,
+    );
+    ctx.candidates = out;
+    r
+}
+
+/// Every candidate of a ray snap, ranked (winner first), with the deciding rules; `distance`
+/// is from the ray. Replaces the contents of `out`; does not change the context's history or
+/// previous winner.
+///
+/// # Errors
+/// As [`snap_ray`].
+pub fn snap_ray_candidates(
+    snapshot: &Snapshot,
+    desc: &SnapDesc,
+    ray: &Ray,
+    ctx: &mut SnapContext,
+    counters: &mut crate::bvh::TraversalCounters,
+    out: &mut Vec<SnapCandidate>,
+) -> Result<Option<Snap>> {
+    run_ray(
+        snapshot,
+        desc,
+        ray,
+        ctx,
+        counters,
+        Gathering::Accelerated,
+        false,
+        out,
+    )
+}
+
+/// The brute-force ray snap oracle: the same positions, candidate rules, merge and ranking as
+/// [`snap_ray`], with every triangle, vertex, segment, feature and special point of every
+/// object tested (no tree at any level). Updates the context state like [`snap_ray`] when
+/// `update_state` is set.
+///
+/// # Errors
+/// As [`snap_ray`].
+pub fn snap_ray_brute_force(
+    snapshot: &Snapshot,
+    desc: &SnapDesc,
+    ray: &Ray,
+    ctx: &mut SnapContext,
+    update_state: bool,
+    out: &mut Vec<SnapCandidate>,
+) -> Result<Option<Snap>> {
+    let mut counters = crate::bvh::TraversalCounters::default();
+    run_ray(
+        snapshot,
+        desc,
+        ray,
+        ctx,
+        &mut counters,
+        Gathering::BruteForce,
+        update_state,
+        out,
+    )
 }
 
 impl Cursor {

@@ -469,6 +469,92 @@ static void test_ray_and_grid(void) {
     pickcube_scene_release(scene);
 }
 
+/* A ray over a hole seen at 45 degrees: a flat annulus (inner radius 1, outer 2, 16
+ * segments) at z = 1 over a floor square at z = 0. The ray passes through the hole's centre
+ * and meets the floor 1.41 units behind it; the centre is under the mouse. */
+static void test_ray_over_hole(void) {
+    enum { N = 16 };
+    float ring[4 * N * 3];
+    uint32_t ring_tris[2 * N * 3];
+    const float floor_xyz[] = {-5, -5, 0, 5, -5, 0, 5, 5, 0, -5, 5, 0};
+    const uint32_t floor_tris[] = {0, 1, 2, 0, 2, 3};
+    PickcubeScene *scene = NULL;
+    PickcubeMeshDesc m;
+    PickcubeMeshId ring_mesh = 0, floor_mesh = 0;
+    PickcubeObjectId ring_object = 0, floor_object = 0;
+    PickcubeCursor *cursor = pc_cursor(0.05);
+    PickcubeSnapDesc d = snap_desc(0.1);
+    PickcubeRay ray;
+    PickcubeSnap s;
+    int i;
+    for (i = 0; i < N; i++) {
+        double a = 6.283185307179586 * i / N;
+        ring[6 * i + 0] = (float)cos(a);
+        ring[6 * i + 1] = (float)sin(a);
+        ring[6 * i + 2] = 1;
+        ring[6 * i + 3] = (float)(2 * cos(a));
+        ring[6 * i + 4] = (float)(2 * sin(a));
+        ring[6 * i + 5] = 1;
+    }
+    for (i = 0; i < N; i++) {
+        uint32_t in_i = (uint32_t)(2 * i), out_i = in_i + 1;
+        uint32_t in_j = (uint32_t)(2 * ((i + 1) % N)), out_j = in_j + 1;
+        uint32_t *t = ring_tris + 6 * i;
+        t[0] = in_i, t[1] = out_i, t[2] = out_j;
+        t[3] = in_i, t[4] = out_j, t[5] = in_j;
+    }
+    CHECK_OK(pickcube_scene_create(&scene));
+    m = pickcube_mesh_desc_default();
+    m.positions_f32 = ring;
+    m.position_count = 2 * N;
+    m.triangles = ring_tris;
+    m.triangle_index_count = 6 * N;
+    CHECK_OK(pickcube_scene_add_mesh(scene, &m, &ring_mesh));
+    m = pickcube_mesh_desc_default();
+    m.positions_f32 = floor_xyz;
+    m.position_count = 4;
+    m.triangles = floor_tris;
+    m.triangle_index_count = 6;
+    CHECK_OK(pickcube_scene_add_mesh(scene, &m, &floor_mesh));
+    CHECK_OK(pickcube_scene_add_object(scene, ring_mesh, NULL, 1, &ring_object));
+    CHECK_OK(pickcube_scene_add_object(scene, floor_mesh, NULL, 2, &floor_object));
+    CHECK_OK(pickcube_scene_commit(scene));
+
+    /* Through the centre (0, 0, 1) onto the floor at (1, 0, 0): CENTER, on the ray. */
+    ray.origin = pc_vec(-3, 0, 4);
+    ray.direction = pc_vec(1, 0, -1);
+    ray.max_distance = INFINITY;
+    memset(&s, 0xAB, sizeof s);
+    CHECK_OK(pickcube_cursor_snap_ray(cursor, scene, &ray, &d, &s));
+    CHECK(s.mode == PICKCUBE_SNAP_CENTER);
+    CHECK_VEC(s.point, 0, 0, 1, 1e-6);
+    CHECK(s.distance < 1e-6);
+    CHECK(s.hit_count == 1 && s.hits[0].object_id == ring_object && s.hits[0].user_data == 1);
+    CHECK_VEC(s.cursor, 1, 0, 0, EPS);
+    /* A point snap where the ray meets the floor sees only the floor. */
+    s = snap_at(cursor, scene, 1, 0, 0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_NEAR_FACE && s.hits[0].object_id == floor_object);
+
+    /* CENTER off, the ray 0.03 inside the rim point (1, 0, 1): that rim point (0 degrees, or
+     * the rim's end vertex if the loop starts there), 0.0212 from the ray. */
+    d.modes = PICKCUBE_SNAP_ALL & ~(uint32_t)PICKCUBE_SNAP_CENTER;
+    ray.origin = pc_vec(3.97, 0, 4);
+    ray.direction = pc_vec(-1, 0, -1);
+    CHECK_OK(pickcube_cursor_snap_ray(cursor, scene, &ray, &d, &s));
+    CHECK(s.mode == PICKCUBE_SNAP_ANGLE || s.mode == PICKCUBE_SNAP_ENDPOINT);
+    CHECK_VEC(s.point, 1, 0, 1, 1e-6);
+    CHECK_NEAR(s.distance, 0.03 / sqrt(2.0), 1e-6);
+    CHECK_VEC(s.cursor, -0.03, 0, 0, 1e-9);
+    /* Only the near modes: the rim edge, nearer the ray than the floor is (never). */
+    d.modes = PICKCUBE_SNAP_NEAR_EDGE;
+    CHECK_OK(pickcube_cursor_snap_ray(cursor, scene, &ray, &d, &s));
+    CHECK(s.mode == PICKCUBE_SNAP_NEAR_EDGE && s.hits[0].object_id == ring_object);
+    CHECK(s.distance < 0.0213);
+    CHECK_NEAR(s.point.z, 1, 1e-6);
+    pickcube_cursor_release(cursor);
+    pickcube_scene_release(scene);
+}
+
 /* Pixel tolerance: with the identity view-projection and a 200 x 200 viewport a pixel is
  * 0.01 world units at any depth. */
 static void test_pixel_tolerance(void) {
@@ -1227,6 +1313,7 @@ int main(void) {
     RUN(test_perpendicular);
     RUN(test_extension);
     RUN(test_ray_and_grid);
+    RUN(test_ray_over_hole);
     RUN(test_pixel_tolerance);
     RUN(test_hysteresis);
     RUN(test_candidates);
