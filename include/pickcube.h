@@ -824,9 +824,9 @@ typedef struct PickcubeRay {
  * Ranking (first rule that differs decides; `PickcubeSnap::rule` says which):
  * 1. a precise snap beats a "near" one (`_NEAR_EDGE`, `_NEAR_FACE`) whatever the order;
  * 2. the `priority` order;
- * 3. the distance from the cursor (with hysteresis, the previous winner's distance counts
- *    `hysteresis * tolerance` less, and it stays eligible up to `(1 + hysteresis) *
- *    tolerance`);
+ * 3. the distance from the cursor (from the ray for `pickcube_cursor_snap_ray()`; with
+ *    hysteresis, the previous winner's distance counts `hysteresis * tolerance` less, and it
+ *    stays eligible up to `(1 + hysteresis) * tolerance`);
  * 4. ids, index and coordinates, so the order is total.
  *
  * Layout (field index: offset): 0 `struct_size`: 0, 1 `modes`: 4, 2 `priority`: 8,
@@ -834,7 +834,13 @@ typedef struct PickcubeRay {
  * 7 `viewport`: 208, 8 `has_reference`: 224, 9 `has_working_plane`: 228, 10 `reference`: 232,
  * 11 `plane_origin`: 256, 12 `plane_normal`: 280, 13 `plane_u_axis`: 304,
  * 14 `grid_spacing`: 328, 15 `polar_step_degrees`: 344, 16 `hysteresis`: 352,
- * 17 `apparent_intersections`: 360, 18 `object_mask`: 364; size 368.
+ * 17 `apparent_intersections`: 360, 18 `object_mask`: 364, 19 `constrain`: 368,
+ * 20 `reserved`: 372; size 376 (published sizes: 368, without `constrain` and `reserved`,
+ * and 376).
+ *
+ * The `struct_size` also tells which `PickcubeSnap` the caller has: with 368 the library
+ * writes only the first 400 bytes of `*out` (the `PickcubeSnap` of that header), with 376
+ * all of it.
  */
 typedef struct PickcubeSnapDesc {
   /**
@@ -858,8 +864,8 @@ typedef struct PickcubeSnapDesc {
   uint32_t priority[PICKCUBE_SNAP_MODE_COUNT];
   /**
    * Snap radius around the cursor, in `tolerance_unit`: finite and `>= 0`. Every
-   * candidate lies within it (world distance from the cursor to the snapped point).
-   * Default 0.01.
+   * candidate lies within it (world distance from the cursor to the snapped point; for
+   * rays, from the ray at the candidate's depth). Default 0.01.
    */
   double tolerance;
   /**
@@ -931,6 +937,21 @@ typedef struct PickcubeSnapDesc {
    * Objects are considered when `object_mask & object's mask != 0`. Default `0xFFFFFFFF`.
    */
   uint32_t object_mask;
+  /**
+   * 1: `PICKCUBE_SNAP_ORTHO` and `_POLAR` act as constraints on the winner (FreeCAD's
+   * `constrain`): with `has_reference` = 1 and either mode on, the winning snap's point,
+   * whatever its mode, is projected onto the enabled ortho or polar line through the
+   * reference point nearest to it (ties: ortho, then the lower index), and
+   * `PickcubeSnap::constraint` names that line; the projection need not lie within the
+   * tolerance. A winner that is itself an ortho or polar candidate is left as it is. The
+   * candidates (`pickcube_cursor_snap_candidates()`) are ranked and listed unconstrained.
+   * 0 (default): ortho and polar are only candidates of their own.
+   */
+  uint32_t constrain;
+  /**
+   * Must be 0.
+   */
+  uint32_t reserved;
 } PickcubeSnapDesc;
 
 /**
@@ -940,8 +961,11 @@ typedef struct PickcubeSnapDesc {
  * Layout (field index: offset): 0 `mode`: 0, 1 `index`: 4, 2 `point`: 8, 3 `distance`: 32,
  * 4 `rule`: 40, 5 `hit_count`: 44, 6 `hits`: 48, 7 `guide_kind`: 256,
  * 8 `candidate_count`: 260, 9 `guide_from`: 264, 10 `guide_to`: 288, 11 `guide_centre`: 312,
- * 12 `guide_normal`: 336, 13 `guide_radius`: 360, 14 `cursor`: 368, 15 `tolerance`: 392;
- * size 400.
+ * 12 `guide_normal`: 336, 13 `guide_radius`: 360, 14 `cursor`: 368, 15 `tolerance`: 392,
+ * 16 `constraint`: 400, 17 `constraint_index`: 404, 18 `unconstrained_point`: 408,
+ * 19 `constraint_from`: 432, 20 `constraint_to`: 456; size 480 (published sizes: 400,
+ * without the `constraint*` fields, and 480). How much is written follows the
+ * `struct_size` of the `PickcubeSnapDesc` passed with it (see there).
  */
 typedef struct PickcubeSnap {
   /**
@@ -1011,6 +1035,30 @@ typedef struct PickcubeSnap {
    * The tolerance used, in world units (a pixel tolerance converted at the cursor).
    */
   double tolerance;
+  /**
+   * `PICKCUBE_SNAP_ORTHO` or `PICKCUBE_SNAP_POLAR` when `PickcubeSnapDesc::constrain`
+   * projected `point` onto that constraint line through the reference point (`mode`,
+   * `hits`, `index` and the guide stay the winner's); `PICKCUBE_SNAP_NONE` (0) otherwise.
+   */
+  uint32_t constraint;
+  /**
+   * The constraint line, numbered as the `index` of that mode's snaps: ortho 0, 1, 2
+   * (working-plane u, v, normal, or world x, y, z), polar `k` (`k * polar_step_degrees`).
+   * 0 without a constraint.
+   */
+  uint32_t constraint_index;
+  /**
+   * The winner's own point before the projection; zero without a constraint.
+   */
+  struct PickcubeVec3d unconstrained_point;
+  /**
+   * The constraint guide line (dotted in a UI): from the reference point...
+   */
+  struct PickcubeVec3d constraint_from;
+  /**
+   * ... to the constrained `point`. Both zero without a constraint.
+   */
+  struct PickcubeVec3d constraint_to;
 } PickcubeSnap;
 
 /**

@@ -65,6 +65,6 @@ pub use query::{
 };
 pub use scene::{MeshId, ObjectId, ObjectInstance, Scene, SharedScene, Snapshot};
 pub use snap::{
-    EdgeCircle, Snap, SnapCandidate, SnapContext, SnapDesc, SnapGuide, SnapMode, SnapModes,
-    SnapPoints, SnapPriority, SnapRule, WorkingPlane,
+    EdgeCircle, Snap, SnapCandidate, SnapConstraint, SnapContext, SnapDesc, SnapGuide, SnapMode,
+    SnapModes, SnapPoints, SnapPriority, SnapRule, WorkingPlane,
 };

@@ -706,6 +706,82 @@ fn parallel_ortho_polar_grid_and_special_points() {
 }
 
 #[test]
+fn ortho_and_polar_constrain_the_winner() {
+    let (snapshot, _, _) = sketch_scene();
+    let mut ctx = SnapContext::new();
+    // The zigzag's end (4, 2, 0) is an endpoint; the reference is off both its axes.
+    let reference = DVec3::new(2.0, 0.1, 0.0);
+    let cursor_at = DVec3::new(4.03, 2.02, 0.0);
+    let both = SnapDesc {
+        reference: Some(reference),
+        constrain: true,
+        ..world_desc(
+            modes(&[SnapMode::Endpoint, SnapMode::Ortho, SnapMode::Polar]),
+            0.1,
+        )
+    };
+    // The 45° polar line is 0.07 from the end, the x axis line 1.9: polar wins.
+    let s = snap_at(&snapshot, &both, cursor_at, &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Endpoint);
+    let c = s.constraint.expect("constrained");
+    assert_eq!((c.mode, c.index), (SnapMode::Polar, 1));
+    assert_close(c.unconstrained, DVec3::new(4.0, 2.0, 0.0), 1e-12);
+    assert_close(c.from, reference, 0.0);
+    assert_close(s.point, DVec3::new(3.95, 2.05, 0.0), 1e-12);
+    assert!((s.distance - s.point.distance(cursor_at)).abs() < 1e-15);
+    assert_eq!(s.hits[0].unwrap().kind, EntityKind::Vertex);
+    // Ortho only: the x axis line through the reference, 1.9 from the end (the projection
+    // lies far outside the tolerance: constraints are not gated by it).
+    let ortho = SnapDesc {
+        modes: modes(&[SnapMode::Endpoint, SnapMode::Ortho]),
+        ..both
+    };
+    let s = snap_at(&snapshot, &ortho, cursor_at, &mut ctx).unwrap();
+    let c = s.constraint.expect("constrained");
+    assert_eq!(
+        (s.mode, c.mode, c.index),
+        (SnapMode::Endpoint, SnapMode::Ortho, 0)
+    );
+    assert_close(s.point, DVec3::new(4.0, 0.1, 0.0), 1e-12);
+    // In a working plane the axes are the plane's: u = (1, 1, 0) / √2 through the reference
+    // is 0.07 from the end.
+    let plane = SnapDesc {
+        working_plane: Some(WorkingPlane {
+            u_axis: DVec3::new(1.0, 1.0, 0.0),
+            ..WorkingPlane::xy(0.0)
+        }),
+        ..ortho
+    };
+    let s = snap_at(&snapshot, &plane, cursor_at, &mut ctx).unwrap();
+    let c = s.constraint.expect("constrained");
+    assert_eq!((c.mode, c.index), (SnapMode::Ortho, 0));
+    assert_close(s.point, DVec3::new(3.95, 2.05, 0.0), 1e-12);
+    // Off (the default), or without a reference: the end itself.
+    let off = SnapDesc {
+        constrain: false,
+        ..both
+    };
+    let s = snap_at(&snapshot, &off, cursor_at, &mut ctx).unwrap();
+    assert_eq!(s.constraint, None);
+    assert_close(s.point, DVec3::new(4.0, 2.0, 0.0), 0.0);
+    assert!(!SnapDesc::default().constrain);
+    let no_reference = SnapDesc {
+        reference: None,
+        ..both
+    };
+    let s = snap_at(&snapshot, &no_reference, cursor_at, &mut ctx).unwrap();
+    assert_eq!((s.mode, s.constraint), (SnapMode::Endpoint, None));
+    // Nothing else near: the cursor's own ortho candidate wins and stays as it is.
+    let s = snap_at(&snapshot, &ortho, DVec3::new(6.0, 0.13, 0.0), &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index, s.constraint), (SnapMode::Ortho, 0, None));
+    assert_close(s.point, DVec3::new(6.0, 0.1, 0.0), 1e-12);
+    // The oracle constrains the same way.
+    let mut out = Vec::new();
+    let b = snap_brute_force(&snapshot, &both, cursor_at, &mut ctx, false, &mut out).unwrap();
+    assert_eq!(b.unwrap().constraint.unwrap().index, 1);
+}
+
+#[test]
 fn hysteresis_keeps_the_previous_winner_within_the_margin() {
     let pts = [DVec3::new(0.0, 0.0, 0.0), DVec3::new(0.1, 0.0, 0.0)];
     let mut scene = Scene::new();
@@ -1231,9 +1307,10 @@ fn desc_strategy() -> impl Strategy<Value = SnapDesc> {
         any::<bool>(),
         prop_oneof![Just(0.0f64), 0.1f64..0.5],
         any::<bool>(),
+        any::<bool>(),
     )
         .prop_map(
-            |(bits, tol, reference, plane, hysteresis, near_first)| SnapDesc {
+            |(bits, tol, reference, plane, hysteresis, near_first, constrain)| SnapDesc {
                 modes: SnapModes::from_bits(bits | 1).unwrap(),
                 tolerance: tol,
                 reference,
@@ -1250,6 +1327,7 @@ fn desc_strategy() -> impl Strategy<Value = SnapDesc> {
                 } else {
                     SnapPriority::default()
                 },
+                constrain,
                 ..SnapDesc::default()
             },
         )
@@ -1373,6 +1451,58 @@ proptest! {
         let mut out = Vec::new();
         let s = snap_candidates(&snapshot, &desc, p, &mut ctx, &mut Default::default(), &mut out).unwrap();
         prop_assert_eq!(s.is_some(), !out.is_empty());
+        if let Some(s) = s {
+            // Constrained: the winner's point projected onto an enabled line through the
+            // reference, and no enabled line is nearer to the winner's point.
+            match s.constraint {
+                Some(c) => {
+                    let r = desc.reference.unwrap();
+                    prop_assert!(desc.constrain && desc.modes.contains(c.mode));
+                    prop_assert_eq!(c.unconstrained, out[0].point);
+                    let (u, v, n) = match desc.working_plane {
+                        Some(wp) => {
+                            let n = wp.normal.normalize();
+                            let u = (wp.u_axis - n * wp.u_axis.dot(n)).normalize();
+                            (u, n.cross(u), n)
+                        }
+                        None => (DVec3::X, DVec3::Y, DVec3::Z),
+                    };
+                    let dir = match c.mode {
+                        SnapMode::Ortho => [u, v, n][c.index as usize],
+                        _ => {
+                            let a = (c.index as f64 * desc.polar_step_degrees).to_radians();
+                            u * a.cos() + v * a.sin()
+                        }
+                    };
+                    let rel = c.unconstrained - r;
+                    prop_assert!((s.point - (r + dir * rel.dot(dir))).length() <= 1e-9 * (1.0 + rel.length()));
+                    prop_assert!(((s.point - r).cross(dir)).length() <= 1e-9 * (1.0 + rel.length()));
+                    let off = (rel - dir * rel.dot(dir)).length();
+                    let mut lines = Vec::new();
+                    if desc.modes.contains(SnapMode::Ortho) {
+                        lines.extend([u, v, n]);
+                    }
+                    if desc.modes.contains(SnapMode::Polar) {
+                        let count = (360.0 / desc.polar_step_degrees).ceil() as u32;
+                        for k in 0..count {
+                            let a = (k as f64 * desc.polar_step_degrees).to_radians();
+                            lines.push(u * a.cos() + v * a.sin());
+                        }
+                    }
+                    for d in lines {
+                        prop_assert!((rel - d * rel.dot(d)).length() >= off - 1e-9 * (1.0 + rel.length()));
+                    }
+                }
+                None => {
+                    prop_assert_eq!(s.point, out[0].point);
+                    let constrainable = desc.constrain
+                        && desc.reference.is_some_and(|r| r != s.point)
+                        && (desc.modes.contains(SnapMode::Ortho) || desc.modes.contains(SnapMode::Polar))
+                        && !matches!(s.mode, SnapMode::Ortho | SnapMode::Polar);
+                    prop_assert!(!constrainable, "{s:?} should be constrained");
+                }
+            }
+        }
         for c in &out {
             prop_assert!(c.distance <= desc.tolerance);
             prop_assert!((c.point.distance(p) - c.distance).abs() <= 1e-9 * (1.0 + p.length()));

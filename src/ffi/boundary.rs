@@ -252,6 +252,25 @@ impl<T> Out<T> {
         // caller promised that it is valid for writes for the duration of the export.
         unsafe { self.0.write(value) }
     }
+
+    /// Writes the first `bytes` bytes of the value (an older, shorter version of the struct;
+    /// `bytes >= size_of::<T>()` writes all of it).
+    ///
+    /// # Safety
+    /// The caller's struct behind the pointer must be writable for `min(bytes, size_of::<T>())`
+    /// bytes, and `T` must be plain data whose prefix is the older struct.
+    pub(crate) unsafe fn write_prefix(self, value: T, bytes: usize) {
+        let n = bytes.min(std::mem::size_of::<T>());
+        // SAFETY: the pointer is non-null and aligned (`Out::new`) and writable for `n` bytes
+        // (this function's contract); the source is a local value of at least `n` bytes.
+        unsafe {
+            std::ptr::copy_nonoverlapping(
+                (&value as *const T).cast::<u8>(),
+                self.0.cast::<u8>(),
+                n,
+            );
+        }
+    }
 }
 
 /// A checked caller-owned output array of `capacity` elements.

@@ -66,11 +66,27 @@ fn snap_desc_default() -> PickcubeSnapDesc {
         hysteresis: d.hysteresis,
         apparent_intersections: u32::from(d.apparent_intersections),
         object_mask: d.object_mask,
+        constrain: u32::from(d.constrain),
+        reserved: 0,
     }
 }
 
+/// `sizeof(PickcubeSnapDesc)` before `constrain` was added.
+const SNAP_DESC_SIZE_V1: usize = 368;
+/// `sizeof(PickcubeSnap)` of that header.
+const SNAP_SIZE_V1: usize = 400;
+
 /// Every `sizeof(PickcubeSnapDesc)` ever published, ascending.
-const SNAP_DESC_SIZES: &[usize] = &[std::mem::size_of::<PickcubeSnapDesc>()];
+const SNAP_DESC_SIZES: &[usize] = &[SNAP_DESC_SIZE_V1, std::mem::size_of::<PickcubeSnapDesc>()];
+
+/// How many bytes of `PickcubeSnap` a caller with this `PickcubeSnapDesc::struct_size` has.
+fn snap_size_for(desc_size: u32) -> usize {
+    if desc_size as usize <= SNAP_DESC_SIZE_V1 {
+        SNAP_SIZE_V1
+    } else {
+        std::mem::size_of::<PickcubeSnap>()
+    }
+}
 
 /// A `uint32_t` boolean: exactly 0 or 1.
 fn flag(value: u32, name: &str) -> Result<bool> {
@@ -121,11 +137,11 @@ fn priority_from(raw: &[u32; PICKCUBE_SNAP_MODE_COUNT]) -> Result<SnapPriority> 
     SnapPriority::from_raw(raw).map_err(|e| Error::new(e.kind(), format!("desc->{}", e.message())))
 }
 
-/// Reads, checks and converts a snap description.
+/// Reads, checks and converts a snap description; also returns its `struct_size`.
 ///
 /// # Safety
 /// `desc` must be NULL or point to a readable description of its `struct_size`.
-unsafe fn snap_desc_from(desc: *const PickcubeSnapDesc) -> Result<SnapDesc> {
+unsafe fn snap_desc_from(desc: *const PickcubeSnapDesc) -> Result<(SnapDesc, u32)> {
     // SAFETY: the caller guarantees `desc` is NULL or readable for its struct_size.
     let d = unsafe {
         read_sized(
@@ -245,6 +261,13 @@ unsafe fn snap_desc_from(desc: *const PickcubeSnapDesc) -> Result<SnapDesc> {
         )));
     }
     let apparent_intersections = flag(d.apparent_intersections, "apparent_intersections")?;
+    let constrain = flag(d.constrain, "constrain")?;
+    if d.reserved != 0 {
+        return Err(Error::invalid(format!(
+            "desc->reserved = {} must be 0",
+            d.reserved
+        )));
+    }
     let desc = SnapDesc {
         modes,
         priority,
@@ -257,11 +280,12 @@ unsafe fn snap_desc_from(desc: *const PickcubeSnapDesc) -> Result<SnapDesc> {
         hysteresis: h,
         apparent_intersections,
         object_mask: d.object_mask,
+        constrain,
     };
     // A backstop: the checks above cover every rule of the Rust validation.
     desc.validate()
         .map_err(|e| Error::new(e.kind(), format!("desc: {}", e.message())))?;
-    Ok(desc)
+    Ok((desc, d.struct_size))
 }
 
 /// `(hit_count, hits)`: the present hits first.
@@ -333,6 +357,19 @@ fn snap_to_c(snap: &Snap) -> PickcubeSnap {
         guide_radius,
         cursor: vec3(snap.cursor),
         tolerance: snap.tolerance,
+        constraint: snap
+            .constraint
+            .map_or(PICKCUBE_SNAP_NONE, |c| c.mode as u32),
+        constraint_index: snap.constraint.map_or(0, |c| c.index),
+        unconstrained_point: snap
+            .constraint
+            .map_or_else(PickcubeVec3d::default, |c| vec3(c.unconstrained)),
+        constraint_from: snap
+            .constraint
+            .map_or_else(PickcubeVec3d::default, |c| vec3(c.from)),
+        constraint_to: snap
+            .constraint
+            .map_or_else(PickcubeVec3d::default, |_| vec3(snap.point)),
     }
 }
 
@@ -403,7 +440,7 @@ pub unsafe extern "C" fn pickcube_cursor_snap(
         // SAFETY: `scene` is NULL or a live scene (safety contract).
         let scene = unsafe { scene_ref(scene, "scene") }?;
         // SAFETY: `desc` is NULL or a readable description (safety contract).
-        let desc = unsafe { snap_desc_from(desc) }?;
+        let (desc, desc_size) = unsafe { snap_desc_from(desc) }?;
         // SAFETY: `out` is NULL or writable (this function's safety contract).
         let out = unsafe { Out::new(out, "out") }?;
         let mut guard = cursor.lock()?;
@@ -413,7 +450,9 @@ pub unsafe extern "C" fn pickcube_cursor_snap(
         let snap = state
             .cursor
             .snap(&snapshot, dvec3(position), &desc, &mut state.snap)?;
-        out.write(snap.as_ref().map_or_else(PickcubeSnap::default, snap_to_c));
+        let value = snap.as_ref().map_or_else(PickcubeSnap::default, snap_to_c);
+        // SAFETY: a caller with this desc size has a PickcubeSnap of at least this size.
+        unsafe { out.write_prefix(value, snap_size_for(desc_size)) };
         Ok(())
     })
 }
@@ -459,7 +498,7 @@ pub unsafe extern "C" fn pickcube_cursor_snap_ray(
         // SAFETY: `ray` is NULL or readable (safety contract).
         let ray = unsafe { input_ref(ray, "ray") }?;
         // SAFETY: `desc` is NULL or a readable description (safety contract).
-        let desc = unsafe { snap_desc_from(desc) }?;
+        let (desc, desc_size) = unsafe { snap_desc_from(desc) }?;
         // SAFETY: `out` is NULL or writable (this function's safety contract).
         let out = unsafe { Out::new(out, "out") }?;
         let ray = Ray {
@@ -474,7 +513,9 @@ pub unsafe extern "C" fn pickcube_cursor_snap_ray(
         let snap = state
             .cursor
             .snap_ray(&snapshot, &ray, &desc, &mut state.snap)?;
-        out.write(snap.as_ref().map_or_else(PickcubeSnap::default, snap_to_c));
+        let value = snap.as_ref().map_or_else(PickcubeSnap::default, snap_to_c);
+        // SAFETY: a caller with this desc size has a PickcubeSnap of at least this size.
+        unsafe { out.write_prefix(value, snap_size_for(desc_size)) };
         Ok(())
     })
 }
@@ -517,7 +558,7 @@ pub unsafe extern "C" fn pickcube_cursor_snap_candidates(
         // SAFETY: `scene` is NULL or a live scene (safety contract).
         let scene = unsafe { scene_ref(scene, "scene") }?;
         // SAFETY: `desc` is NULL or a readable description (safety contract).
-        let desc = unsafe { snap_desc_from(desc) }?;
+        let (desc, _) = unsafe { snap_desc_from(desc) }?;
         // SAFETY: `candidates` is NULL or writable for `capacity` elements (safety contract).
         let out = unsafe { OutArray::new(candidates, capacity, "candidates", "capacity") }?;
         // SAFETY: `count` is NULL or writable (this function's safety contract).

@@ -453,9 +453,9 @@ pub struct PickcubeHit {
 /// Ranking (first rule that differs decides; `PickcubeSnap::rule` says which):
 /// 1. a precise snap beats a "near" one (`_NEAR_EDGE`, `_NEAR_FACE`) whatever the order;
 /// 2. the `priority` order;
-/// 3. the distance from the cursor (with hysteresis, the previous winner's distance counts
-///    `hysteresis * tolerance` less, and it stays eligible up to `(1 + hysteresis) *
-///    tolerance`);
+/// 3. the distance from the cursor (from the ray for `pickcube_cursor_snap_ray()`; with
+///    hysteresis, the previous winner's distance counts `hysteresis * tolerance` less, and it
+///    stays eligible up to `(1 + hysteresis) * tolerance`);
 /// 4. ids, index and coordinates, so the order is total.
 ///
 /// Layout (field index: offset): 0 `struct_size`: 0, 1 `modes`: 4, 2 `priority`: 8,
@@ -463,7 +463,13 @@ pub struct PickcubeHit {
 /// 7 `viewport`: 208, 8 `has_reference`: 224, 9 `has_working_plane`: 228, 10 `reference`: 232,
 /// 11 `plane_origin`: 256, 12 `plane_normal`: 280, 13 `plane_u_axis`: 304,
 /// 14 `grid_spacing`: 328, 15 `polar_step_degrees`: 344, 16 `hysteresis`: 352,
-/// 17 `apparent_intersections`: 360, 18 `object_mask`: 364; size 368.
+/// 17 `apparent_intersections`: 360, 18 `object_mask`: 364, 19 `constrain`: 368,
+/// 20 `reserved`: 372; size 376 (published sizes: 368, without `constrain` and `reserved`,
+/// and 376).
+///
+/// The `struct_size` also tells which `PickcubeSnap` the caller has: with 368 the library
+/// writes only the first 400 bytes of `*out` (the `PickcubeSnap` of that header), with 376
+/// all of it.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PickcubeSnapDesc {
@@ -481,8 +487,8 @@ pub struct PickcubeSnapDesc {
     /// rejected.
     pub priority: [u32; PICKCUBE_SNAP_MODE_COUNT],
     /// Snap radius around the cursor, in `tolerance_unit`: finite and `>= 0`. Every
-    /// candidate lies within it (world distance from the cursor to the snapped point).
-    /// Default 0.01.
+    /// candidate lies within it (world distance from the cursor to the snapped point; for
+    /// rays, from the ray at the candidate's depth). Default 0.01.
     pub tolerance: f64,
     /// `PICKCUBE_TOLERANCE_WORLD` (default) or `PICKCUBE_TOLERANCE_PIXELS` (needs
     /// `has_camera` = 1).
@@ -523,6 +529,17 @@ pub struct PickcubeSnapDesc {
     pub apparent_intersections: u32,
     /// Objects are considered when `object_mask & object's mask != 0`. Default `0xFFFFFFFF`.
     pub object_mask: u32,
+    /// 1: `PICKCUBE_SNAP_ORTHO` and `_POLAR` act as constraints on the winner (FreeCAD's
+    /// `constrain`): with `has_reference` = 1 and either mode on, the winning snap's point,
+    /// whatever its mode, is projected onto the enabled ortho or polar line through the
+    /// reference point nearest to it (ties: ortho, then the lower index), and
+    /// `PickcubeSnap::constraint` names that line; the projection need not lie within the
+    /// tolerance. A winner that is itself an ortho or polar candidate is left as it is. The
+    /// candidates (`pickcube_cursor_snap_candidates()`) are ranked and listed unconstrained.
+    /// 0 (default): ortho and polar are only candidates of their own.
+    pub constrain: u32,
+    /// Must be 0.
+    pub reserved: u32,
 }
 
 /// The result of `pickcube_cursor_snap()` and `pickcube_cursor_snap_ray()`. All positions
@@ -531,8 +548,11 @@ pub struct PickcubeSnapDesc {
 /// Layout (field index: offset): 0 `mode`: 0, 1 `index`: 4, 2 `point`: 8, 3 `distance`: 32,
 /// 4 `rule`: 40, 5 `hit_count`: 44, 6 `hits`: 48, 7 `guide_kind`: 256,
 /// 8 `candidate_count`: 260, 9 `guide_from`: 264, 10 `guide_to`: 288, 11 `guide_centre`: 312,
-/// 12 `guide_normal`: 336, 13 `guide_radius`: 360, 14 `cursor`: 368, 15 `tolerance`: 392;
-/// size 400.
+/// 12 `guide_normal`: 336, 13 `guide_radius`: 360, 14 `cursor`: 368, 15 `tolerance`: 392,
+/// 16 `constraint`: 400, 17 `constraint_index`: 404, 18 `unconstrained_point`: 408,
+/// 19 `constraint_from`: 432, 20 `constraint_to`: 456; size 480 (published sizes: 400,
+/// without the `constraint*` fields, and 480). How much is written follows the
+/// `struct_size` of the `PickcubeSnapDesc` passed with it (see there).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PickcubeSnap {
@@ -571,6 +591,20 @@ pub struct PickcubeSnap {
     pub cursor: PickcubeVec3d,
     /// The tolerance used, in world units (a pixel tolerance converted at the cursor).
     pub tolerance: f64,
+    /// `PICKCUBE_SNAP_ORTHO` or `PICKCUBE_SNAP_POLAR` when `PickcubeSnapDesc::constrain`
+    /// projected `point` onto that constraint line through the reference point (`mode`,
+    /// `hits`, `index` and the guide stay the winner's); `PICKCUBE_SNAP_NONE` (0) otherwise.
+    pub constraint: u32,
+    /// The constraint line, numbered as the `index` of that mode's snaps: ortho 0, 1, 2
+    /// (working-plane u, v, normal, or world x, y, z), polar `k` (`k * polar_step_degrees`).
+    /// 0 without a constraint.
+    pub constraint_index: u32,
+    /// The winner's own point before the projection; zero without a constraint.
+    pub unconstrained_point: PickcubeVec3d,
+    /// The constraint guide line (dotted in a UI): from the reference point...
+    pub constraint_from: PickcubeVec3d,
+    /// ... to the constrained `point`. Both zero without a constraint.
+    pub constraint_to: PickcubeVec3d,
 }
 
 /// One candidate, written by `pickcube_cursor_snap_candidates()`. Fields as in
@@ -673,10 +707,11 @@ pub(crate) fn layout_of(struct_id: u32) -> Option<(usize, &'static [usize])> {
             struct_size, modes, priority, tolerance, tolerance_unit, has_camera,
             view_projection, viewport, has_reference, has_working_plane, reference,
             plane_origin, plane_normal, plane_u_axis, grid_spacing, polar_step_degrees,
-            hysteresis, apparent_intersections, object_mask),
+            hysteresis, apparent_intersections, object_mask, constrain, reserved),
         PICKCUBE_STRUCT_SNAP => layout!(PickcubeSnap;
             mode, index, point, distance, rule, hit_count, hits, guide_kind, candidate_count,
-            guide_from, guide_to, guide_centre, guide_normal, guide_radius, cursor, tolerance),
+            guide_from, guide_to, guide_centre, guide_normal, guide_radius, cursor, tolerance,
+            constraint, constraint_index, unconstrained_point, constraint_from, constraint_to),
         PICKCUBE_STRUCT_SNAP_CANDIDATE => layout!(PickcubeSnapCandidate;
             mode, index, point, distance, rule, hit_count, hits, guide_kind, winner, sticky,
             reserved, guide_from, guide_to, guide_centre, guide_normal, guide_radius),
@@ -711,7 +746,8 @@ const _: () = {
     assert!(offset_of!(PickcubeHit, edge_parameter) == 96);
     assert!(align_of::<PickcubeHit>() == 8);
     assert!(offset_of!(PickcubeMeshDesc, positions_f32) == 8);
-    assert!(size_of::<PickcubeSnapDesc>() == 368);
+    assert!(size_of::<PickcubeSnapDesc>() == 376);
+    assert!(offset_of!(PickcubeSnapDesc, constrain) == 368);
     assert!(offset_of!(PickcubeSnapDesc, priority) == 8);
     assert!(offset_of!(PickcubeSnapDesc, tolerance) == 64);
     assert!(offset_of!(PickcubeSnapDesc, view_projection) == 80);
@@ -720,7 +756,10 @@ const _: () = {
     assert!(offset_of!(PickcubeSnapDesc, grid_spacing) == 328);
     assert!(offset_of!(PickcubeSnapDesc, apparent_intersections) == 360);
     assert!(offset_of!(PickcubeSnapDesc, object_mask) == 364);
-    assert!(size_of::<PickcubeSnap>() == 400);
+    assert!(size_of::<PickcubeSnap>() == 480);
+    assert!(offset_of!(PickcubeSnap, constraint) == 400);
+    assert!(offset_of!(PickcubeSnap, unconstrained_point) == 408);
+    assert!(offset_of!(PickcubeSnap, constraint_to) == 456);
     assert!(offset_of!(PickcubeSnap, point) == 8);
     assert!(offset_of!(PickcubeSnap, hits) == 48);
     assert!(offset_of!(PickcubeSnap, guide_kind) == 256);

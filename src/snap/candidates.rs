@@ -903,3 +903,82 @@ pub(crate) fn generate(
         }
     }
 }
+
+/// The polar line indices worth testing for an in-plane direction at `phi` degrees in
+/// `[0, 360)`: the steps on either side of it and 0 (the wrap-around).
+fn polar_neighbours(phi: f64, step: f64) -> [u32; 3] {
+    let count = (360.0 / step).ceil() as u32;
+    let k0 = (phi / step).floor() as u32;
+    [k0, k0 + 1, 0].map(|k| if k >= count { 0 } else { k })
+}
+
+/// [`SnapDesc::constrain`]: the enabled ortho or polar line through the reference point
+/// nearest to the winner's point, as `(mode, line index, projected point)`. Ties go to ortho,
+/// then to the lower index.
+pub(crate) fn constrain(desc: &SnapDesc, winner: &SnapCandidate) -> Option<(SnapMode, u32, DVec3)> {
+    let r = desc.reference.filter(|_| desc.constrain)?;
+    let (ortho, polar) = (
+        desc.modes.contains(SnapMode::Ortho),
+        desc.modes.contains(SnapMode::Polar),
+    );
+    if !(ortho || polar) || matches!(winner.mode, SnapMode::Ortho | SnapMode::Polar) {
+        return None;
+    }
+    let rel = winner.point - r;
+    if rel == DVec3::ZERO {
+        return None;
+    }
+    let (u, v, n) = match desc.working_plane {
+        Some(wp) => wp.axes(),
+        None => (DVec3::X, DVec3::Y, DVec3::Z),
+    };
+    let mut best: Option<(f64, SnapMode, u32, DVec3)> = None;
+    let mut consider = |mode: SnapMode, index: u32, d: DVec3| {
+        let along = rel.dot(d);
+        let off = (rel - d * along).length();
+        if best.is_none_or(|b| off < b.0) {
+            best = Some((off, mode, index, r + d * along));
+        }
+    };
+    if ortho {
+        for (k, d) in [u, v, n].into_iter().enumerate() {
+            consider(SnapMode::Ortho, k as u32, d);
+        }
+    }
+    if polar {
+        let (x, y) = (rel.dot(u), rel.dot(v));
+        if x != 0.0 || y != 0.0 {
+            let step = desc.polar_step_degrees;
+            let mut phi = y.atan2(x).to_degrees();
+            if phi < 0.0 {
+                phi += 360.0;
+            }
+            let opposite = if phi >= 180.0 {
+                phi - 180.0
+            } else {
+                phi + 180.0
+            };
+            // The polar lines nearest to either direction of the winner; a line reached from
+            // both sides (two indices, directions 180° apart) counts once, as its lower index.
+            let mut ks: Vec<u32> = polar_neighbours(phi, step)
+                .into_iter()
+                .chain(polar_neighbours(opposite, step))
+                .collect();
+            ks.sort_unstable();
+            ks.dedup();
+            let mut lines: Vec<(u32, f64)> = Vec::with_capacity(ks.len());
+            for k in ks {
+                let a = (k as f64 * step) % 180.0;
+                let same = |b: f64| (a - b).abs() <= 1e-9 || (a - b).abs() >= 180.0 - 1e-9;
+                if !lines.iter().any(|&(_, b)| same(b)) {
+                    lines.push((k, a));
+                }
+            }
+            for (k, _) in lines {
+                let a = (k as f64 * step).to_radians();
+                consider(SnapMode::Polar, k, u * a.cos() + v * a.sin());
+            }
+        }
+    }
+    best.map(|(_, mode, index, point)| (mode, index, point))
+}

@@ -79,6 +79,16 @@
 //!    `hysteresis × tolerance` less, and it stays eligible up to `(1 + hysteresis) × tolerance`;
 //! 4. ids, the mode-specific index and the coordinates, so the order is total.
 //!
+//! # Constraints
+//!
+//! [`SnapMode::Ortho`] and [`SnapMode::Polar`] produce candidates of their own: the cursor
+//! projected onto the axis and polar lines through the reference point. With
+//! [`SnapDesc::constrain`] they also act as constraints, as FreeCAD's `constrain`: the
+//! winner, whatever its mode, is projected onto the enabled ortho or polar line through the
+//! reference point nearest to its point, and [`Snap::constraint`] names the line (the mode,
+//! hits and guide stay the winner's). Ranking is unchanged: the candidates are ranked
+//! unconstrained, and the oracle applies the same projection.
+//!
 //! # Acceleration
 //!
 //! Candidates are gathered with the scene's trees: the object tree, then each mesh's vertex,
@@ -593,6 +603,14 @@ pub struct SnapDesc {
     pub apparent_intersections: bool,
     /// Objects are considered when `object.mask & object_mask != 0`.
     pub object_mask: u32,
+    /// ORTHO and POLAR as constraints (FreeCAD's `constrain`): with a reference point and
+    /// either mode on, the winner's point, whatever its mode, is projected onto the enabled
+    /// ortho or polar line through the reference point nearest to it, and
+    /// [`Snap::constraint`] names the line. The projection need not lie within the tolerance.
+    /// A winner that is itself an ortho or polar candidate is left as it is. The candidates
+    /// (ortho and polar ones included, as the constrained cursor) are ranked unconstrained.
+    /// Default off.
+    pub constrain: bool,
 }
 
 impl Default for SnapDesc {
@@ -609,6 +627,7 @@ impl Default for SnapDesc {
             hysteresis: 0.0,
             apparent_intersections: true,
             object_mask: u32::MAX,
+            constrain: false,
         }
     }
 }
@@ -760,6 +779,25 @@ pub struct Snap {
     pub tolerance: f64,
     /// How many candidates there were.
     pub candidate_count: u32,
+    /// With [`SnapDesc::constrain`]: the constraint line the winner's point was projected
+    /// onto (`point` is the projection; `mode`, `hits`, `index` and `guide` stay the
+    /// winner's).
+    pub constraint: Option<SnapConstraint>,
+}
+
+/// How a constrained snap ([`SnapDesc::constrain`]) was projected: onto the ortho or polar
+/// line through the reference point nearest to the winner's point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SnapConstraint {
+    /// [`SnapMode::Ortho`] or [`SnapMode::Polar`].
+    pub mode: SnapMode,
+    /// The line, numbered as the index of that mode's candidates: ortho 0, 1, 2 (working-plane
+    /// u, v, normal, or world x, y, z), polar `k` (at `k × polar step` degrees).
+    pub index: u32,
+    /// The winner's own point, before the projection.
+    pub unconstrained: DVec3,
+    /// The reference point: the constraint guide line runs from it to [`Snap::point`].
+    pub from: DVec3,
 }
 
 /// What the ranking needs besides the candidates: the order and the hysteresis margin.
@@ -869,8 +907,17 @@ impl SnapIdentity {
     }
 }
 
-fn to_snap(winner: &SnapCandidate, cursor: DVec3, tolerance: f64, count: usize) -> Snap {
-    Snap {
+/// The result for the winner: with [`SnapDesc::constrain`], its point projected onto the
+/// nearest constraint line (`distance` re-measured with `measure`).
+fn to_snap(
+    desc: &SnapDesc,
+    winner: &SnapCandidate,
+    cursor: DVec3,
+    tolerance: f64,
+    count: usize,
+    measure: impl Fn(DVec3) -> f64,
+) -> Snap {
+    let mut snap = Snap {
         point: winner.point,
         mode: winner.mode,
         distance: winner.distance,
@@ -881,7 +928,21 @@ fn to_snap(winner: &SnapCandidate, cursor: DVec3, tolerance: f64, count: usize) 
         cursor,
         tolerance,
         candidate_count: count as u32,
+        constraint: None,
+    };
+    if let Some((mode, index, point)) = candidates::constrain(desc, winner) {
+        snap.constraint = Some(SnapConstraint {
+            mode,
+            index,
+            unconstrained: winner.point,
+            from: desc
+                .reference
+                .expect("a constraint needs the reference point"),
+        });
+        snap.point = point;
+        snap.distance = measure(point);
     }
+    snap
 }
 
 /// How the candidates are gathered.
@@ -949,9 +1010,11 @@ fn run(
         hysteresis_margin: tolerance * desc.hysteresis,
     };
     rank_candidates(&policy, out);
-    let result = out
-        .first()
-        .map(|w| to_snap(w, position, tolerance, out.len()));
+    let result = out.first().map(|w| {
+        to_snap(desc, w, position, tolerance, out.len(), |p| {
+            p.distance(position)
+        })
+    });
     if update_state {
         ctx.remember(out.first().map(SnapIdentity::of), &hovered);
     }
@@ -1048,9 +1111,11 @@ fn run_ray(
         hysteresis_margin: tolerance * desc.hysteresis,
     };
     rank_candidates(&policy, out);
-    let result = out
-        .first()
-        .map(|w| to_snap(w, cursor, tolerance, out.len()));
+    let result = out.first().map(|w| {
+        to_snap(desc, w, cursor, tolerance, out.len(), |p| {
+            sight.measure(p - sight.origin).1
+        })
+    });
     if update_state {
         ctx.remember(out.first().map(SnapIdentity::of), &hovered_all);
     }

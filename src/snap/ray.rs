@@ -292,13 +292,9 @@ fn feet_accelerated(
     out: &mut Vec<Foot>,
 ) {
     let want = wants(desc);
-    if want.vertices || want.segments || want.features {
-        let Some(t_end) = depth_bound(snapshot, sight) else {
-            return;
-        };
-        let Some(h) = tube_radius(sight, t_end) else {
-            return;
-        };
+    let tube =
+        depth_bound(snapshot, sight).and_then(|t_end| Some((t_end, tube_radius(sight, t_end)?)));
+    if let (true, Some((t_end, h))) = (want.vertices || want.segments || want.features, tube) {
         let origin = sight.origin;
         let inv = sight.dir.recip();
         let tree = &snapshot.tree;

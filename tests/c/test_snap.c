@@ -11,7 +11,7 @@
 #endif
 
 /* The ABI layout table of the snapping structs (the Rust side asserts the same numbers). */
-PC_STATIC_ASSERT(sizeof(PickcubeSnapDesc) == 368, snap_desc_size);
+PC_STATIC_ASSERT(sizeof(PickcubeSnapDesc) == 376, snap_desc_size);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, modes) == 4, snap_desc_modes);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, priority) == 8, snap_desc_priority);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, tolerance) == 64, snap_desc_tolerance);
@@ -24,12 +24,17 @@ PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, grid_spacing) == 328, snap_desc_grid
 PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, polar_step_degrees) == 344, snap_desc_polar);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, hysteresis) == 352, snap_desc_hysteresis);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, object_mask) == 364, snap_desc_mask);
-PC_STATIC_ASSERT(sizeof(PickcubeSnap) == 400, snap_size);
+PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, constrain) == 368, snap_desc_constrain);
+PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, reserved) == 372, snap_desc_reserved);
+PC_STATIC_ASSERT(sizeof(PickcubeSnap) == 480, snap_size);
 PC_STATIC_ASSERT(offsetof(PickcubeSnap, point) == 8, snap_point);
 PC_STATIC_ASSERT(offsetof(PickcubeSnap, hits) == 48, snap_hits);
 PC_STATIC_ASSERT(offsetof(PickcubeSnap, guide_kind) == 256, snap_guide_kind);
 PC_STATIC_ASSERT(offsetof(PickcubeSnap, guide_radius) == 360, snap_guide_radius);
 PC_STATIC_ASSERT(offsetof(PickcubeSnap, tolerance) == 392, snap_tolerance);
+PC_STATIC_ASSERT(offsetof(PickcubeSnap, constraint) == 400, snap_constraint);
+PC_STATIC_ASSERT(offsetof(PickcubeSnap, unconstrained_point) == 408, snap_unconstrained);
+PC_STATIC_ASSERT(offsetof(PickcubeSnap, constraint_to) == 456, snap_constraint_to);
 PC_STATIC_ASSERT(sizeof(PickcubeSnapCandidate) == 376, candidate_size);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapCandidate, winner) == 260, candidate_winner);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapCandidate, sticky) == 264, candidate_sticky);
@@ -117,8 +122,8 @@ static void test_layout_query(void) {
     CHECK_EQ_U64(pickcube_struct_size(PICKCUBE_STRUCT_EDGE_CIRCLE), sizeof(PickcubeEdgeCircle));
     CHECK_EQ_U64(pickcube_struct_size(PICKCUBE_STRUCT_CURSOR_DESC), sizeof(PickcubeCursorDesc));
     CHECK_EQ_U64(pickcube_struct_size(13), 0);
-    CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_SNAP_DESC), 19);
-    CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_SNAP), 16);
+    CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_SNAP_DESC), 21);
+    CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_SNAP), 21);
     CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_SNAP_CANDIDATE), 16);
     CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_EDGE_CIRCLE), 5);
     CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_CURSOR_DESC), 11);
@@ -142,6 +147,8 @@ static void test_layout_query(void) {
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_DESC, PickcubeSnapDesc, 16, hysteresis);
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_DESC, PickcubeSnapDesc, 17, apparent_intersections);
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_DESC, PickcubeSnapDesc, 18, object_mask);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_DESC, PickcubeSnapDesc, 19, constrain);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_DESC, PickcubeSnapDesc, 20, reserved);
 
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 0, mode);
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 1, index);
@@ -159,6 +166,11 @@ static void test_layout_query(void) {
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 13, guide_radius);
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 14, cursor);
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 15, tolerance);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 16, constraint);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 17, constraint_index);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 18, unconstrained_point);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 19, constraint_from);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 20, constraint_to);
 
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_CANDIDATE, PickcubeSnapCandidate, 0, mode);
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_CANDIDATE, PickcubeSnapCandidate, 1, index);
@@ -183,7 +195,8 @@ static void test_layout_query(void) {
     LAYOUT_FIELD(PICKCUBE_STRUCT_EDGE_CIRCLE, PickcubeEdgeCircle, 3, normal);
     LAYOUT_FIELD(PICKCUBE_STRUCT_EDGE_CIRCLE, PickcubeEdgeCircle, 4, radius);
 
-    CHECK(pickcube_struct_field_offset(PICKCUBE_STRUCT_SNAP_DESC, 19) == SIZE_MAX);
+    CHECK(pickcube_struct_field_offset(PICKCUBE_STRUCT_SNAP_DESC, 21) == SIZE_MAX);
+    CHECK(pickcube_struct_field_offset(PICKCUBE_STRUCT_SNAP, 21) == SIZE_MAX);
     CHECK(pickcube_struct_field_offset(PICKCUBE_STRUCT_EDGE_CIRCLE, 5) == SIZE_MAX);
 }
 
@@ -219,6 +232,7 @@ static void test_constants_and_defaults(void) {
     CHECK(d.hysteresis == 0);
     CHECK(d.apparent_intersections == 1);
     CHECK(d.object_mask == 0xFFFFFFFFu);
+    CHECK(d.constrain == 0 && d.reserved == 0);
 
     CHECK(c.struct_size == sizeof(PickcubeCursorDesc));
     CHECK(c.coherence == 1);
@@ -551,6 +565,76 @@ static void test_ray_over_hole(void) {
     CHECK(s.mode == PICKCUBE_SNAP_NEAR_EDGE && s.hits[0].object_id == ring_object);
     CHECK(s.distance < 0.0213);
     CHECK_NEAR(s.point.z, 1, 1e-6);
+    pickcube_cursor_release(cursor);
+    pickcube_scene_release(scene);
+}
+
+/* ORTHO and POLAR as constraints: the end (4, 2, 0) of an edge from (4, 0, 0) wins and is
+ * projected onto the nearest ortho or polar line through the reference (2, 0.1, 0). */
+static void test_constrain(void) {
+    const float xyz[] = {4, 0, 0, 4, 2, 0};
+    const uint32_t offsets[] = {0, 2}, indices[] = {0, 1};
+    PickcubeScene *scene = wire_scene(xyz, 2, offsets, indices, 1, NULL, NULL);
+    PickcubeCursor *cursor = pc_cursor(0.05);
+    PickcubeSnapDesc d = snap_desc(0.1);
+    PickcubeSnap s;
+    unsigned char bytes[sizeof(PickcubeSnap)];
+    size_t i;
+    d.modes = PICKCUBE_SNAP_ENDPOINT | PICKCUBE_SNAP_ORTHO | PICKCUBE_SNAP_POLAR;
+    d.has_reference = 1;
+    d.reference = pc_vec(2, 0.1, 0);
+    /* Off (the default): the end itself. */
+    s = snap_at(cursor, scene, 4.03, 2.02, 0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_ENDPOINT && s.constraint == PICKCUBE_SNAP_NONE);
+    CHECK_VEC(s.point, 4, 2, 0, 0);
+    CHECK(s.constraint_index == 0);
+    CHECK_VEC(s.unconstrained_point, 0, 0, 0, 0);
+    CHECK_VEC(s.constraint_to, 0, 0, 0, 0);
+    /* On: the 45 degree polar line (0.07 away) beats the x axis line (1.9 away). */
+    d.constrain = 1;
+    s = snap_at(cursor, scene, 4.03, 2.02, 0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_ENDPOINT && s.hit_count == 1);
+    CHECK(s.constraint == PICKCUBE_SNAP_POLAR && s.constraint_index == 1);
+    CHECK_VEC(s.point, 3.95, 2.05, 0, EPS);
+    CHECK_VEC(s.unconstrained_point, 4, 2, 0, 0);
+    CHECK_VEC(s.constraint_from, 2, 0.1, 0, 0);
+    CHECK_VEC(s.constraint_to, 3.95, 2.05, 0, EPS);
+    CHECK_NEAR(s.distance, sqrt(0.08 * 0.08 + 0.03 * 0.03), EPS);
+    /* Ortho only: the x axis line through the reference. */
+    d.modes = PICKCUBE_SNAP_ENDPOINT | PICKCUBE_SNAP_ORTHO;
+    s = snap_at(cursor, scene, 4.03, 2.02, 0, &d);
+    CHECK(s.constraint == PICKCUBE_SNAP_ORTHO && s.constraint_index == 0);
+    CHECK_VEC(s.point, 4, 0.1, 0, EPS);
+    /* The same through a ray onto the end. */
+    {
+        PickcubeRay ray;
+        ray.origin = pc_vec(4.03, 2.02, 3);
+        ray.direction = pc_vec(0, 0, -1);
+        ray.max_distance = INFINITY;
+        d.has_working_plane = 1;
+        CHECK_OK(pickcube_cursor_snap_ray(cursor, scene, &ray, &d, &s));
+        CHECK(s.mode == PICKCUBE_SNAP_ENDPOINT && s.constraint == PICKCUBE_SNAP_ORTHO);
+        CHECK_VEC(s.point, 4, 0.1, 0, EPS);
+        d.has_working_plane = 0;
+    }
+    /* No reference: nothing to constrain to. */
+    d.has_reference = 0;
+    s = snap_at(cursor, scene, 4.03, 2.02, 0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_ENDPOINT && s.constraint == PICKCUBE_SNAP_NONE);
+    CHECK_VEC(s.point, 4, 2, 0, 0);
+
+    /* A caller compiled with the older header (PickcubeSnapDesc of 368 bytes, PickcubeSnap of
+     * 400): constrain lies past its desc and is ignored, and only 400 bytes of *out are
+     * written. */
+    d.has_reference = 1;
+    d.struct_size = 368;
+    memset(bytes, 0xAB, sizeof bytes);
+    CHECK_OK(pickcube_cursor_snap(cursor, scene, pc_vec(4.03, 2.02, 0), &d,
+                                  (PickcubeSnap *)(void *)bytes));
+    memcpy(&s, bytes, 400);
+    CHECK(s.mode == PICKCUBE_SNAP_ENDPOINT);
+    CHECK_VEC(s.point, 4, 2, 0, 0);
+    for (i = 400; i < sizeof bytes; i++) CHECK(bytes[i] == 0xAB);
     pickcube_cursor_release(cursor);
     pickcube_scene_release(scene);
 }
@@ -1122,6 +1206,12 @@ static void test_bad_snap_desc(void) {
     d = pickcube_snap_desc_default();
     d.apparent_intersections = 2;
     CHECK_SNAP_REJECTED(PICKCUBE_ERROR_INVALID_ARGUMENT, "desc->apparent_intersections = 2", d);
+    d = pickcube_snap_desc_default();
+    d.constrain = 3;
+    CHECK_SNAP_REJECTED(PICKCUBE_ERROR_INVALID_ARGUMENT, "desc->constrain = 3 must be 0 or 1", d);
+    d = pickcube_snap_desc_default();
+    d.reserved = 1;
+    CHECK_SNAP_REJECTED(PICKCUBE_ERROR_INVALID_ARGUMENT, "desc->reserved = 1 must be 0", d);
 
     d = pickcube_snap_desc_default();
     d.struct_size = 0;
@@ -1133,7 +1223,7 @@ static void test_bad_snap_desc(void) {
     memset(&big, 0, sizeof big);
     big.desc = pickcube_snap_desc_default();
     big.desc.struct_size = (uint32_t)sizeof big;
-    CHECK_SNAP_REJECTED(PICKCUBE_ERROR_UNSUPPORTED, "desc->struct_size = 384 is larger", big.desc);
+    CHECK_SNAP_REJECTED(PICKCUBE_ERROR_UNSUPPORTED, "desc->struct_size = 392 is larger", big.desc);
 
     /* None of the rejected calls counted as a snap. */
     CHECK_OK(pickcube_cursor_stats(cursor, &stats));
@@ -1314,6 +1404,7 @@ int main(void) {
     RUN(test_extension);
     RUN(test_ray_and_grid);
     RUN(test_ray_over_hole);
+    RUN(test_constrain);
     RUN(test_pixel_tolerance);
     RUN(test_hysteresis);
     RUN(test_candidates);

@@ -389,9 +389,9 @@ namespace Pickcube.Native
     /// Ranking (first rule that differs decides; `PickcubeSnap::rule` says which):
     /// 1. a precise snap beats a "near" one (`_NEAR_EDGE`, `_NEAR_FACE`) whatever the order;
     /// 2. the `priority` order;
-    /// 3. the distance from the cursor (with hysteresis, the previous winner's distance counts
-    ///    `hysteresis * tolerance` less, and it stays eligible up to `(1 + hysteresis) *
-    ///    tolerance`);
+    /// 3. the distance from the cursor (from the ray for `pickcube_cursor_snap_ray()`; with
+    ///    hysteresis, the previous winner's distance counts `hysteresis * tolerance` less, and it
+    ///    stays eligible up to `(1 + hysteresis) * tolerance`);
     /// 4. ids, index and coordinates, so the order is total.
     ///
     /// Layout (field index: offset): 0 `struct_size`: 0, 1 `modes`: 4, 2 `priority`: 8,
@@ -399,7 +399,13 @@ namespace Pickcube.Native
     /// 7 `viewport`: 208, 8 `has_reference`: 224, 9 `has_working_plane`: 228, 10 `reference`: 232,
     /// 11 `plane_origin`: 256, 12 `plane_normal`: 280, 13 `plane_u_axis`: 304,
     /// 14 `grid_spacing`: 328, 15 `polar_step_degrees`: 344, 16 `hysteresis`: 352,
-    /// 17 `apparent_intersections`: 360, 18 `object_mask`: 364; size 368.
+    /// 17 `apparent_intersections`: 360, 18 `object_mask`: 364, 19 `constrain`: 368,
+    /// 20 `reserved`: 372; size 376 (published sizes: 368, without `constrain` and `reserved`,
+    /// and 376).
+    ///
+    /// The `struct_size` also tells which `PickcubeSnap` the caller has: with 368 the library
+    /// writes only the first 400 bytes of `*out` (the `PickcubeSnap` of that header), with 376
+    /// all of it.
     /// </summary>
     [StructLayout(LayoutKind.Sequential)]
     public unsafe partial struct PickcubeSnapDesc
@@ -425,8 +431,8 @@ namespace Pickcube.Native
         public fixed uint priority[14];
         /// <summary>
         /// Snap radius around the cursor, in `tolerance_unit`: finite and `&gt;= 0`. Every
-        /// candidate lies within it (world distance from the cursor to the snapped point).
-        /// Default 0.01.
+        /// candidate lies within it (world distance from the cursor to the snapped point; for
+        /// rays, from the ray at the candidate's depth). Default 0.01.
         /// </summary>
         public double tolerance;
         /// <summary>
@@ -498,6 +504,21 @@ namespace Pickcube.Native
         /// Objects are considered when `object_mask &amp; object's mask != 0`. Default `0xFFFFFFFF`.
         /// </summary>
         public uint object_mask;
+        /// <summary>
+        /// 1: `PICKCUBE_SNAP_ORTHO` and `_POLAR` act as constraints on the winner (FreeCAD's
+        /// `constrain`): with `has_reference` = 1 and either mode on, the winning snap's point,
+        /// whatever its mode, is projected onto the enabled ortho or polar line through the
+        /// reference point nearest to it (ties: ortho, then the lower index), and
+        /// `PickcubeSnap::constraint` names that line; the projection need not lie within the
+        /// tolerance. A winner that is itself an ortho or polar candidate is left as it is. The
+        /// candidates (`pickcube_cursor_snap_candidates()`) are ranked and listed unconstrained.
+        /// 0 (default): ortho and polar are only candidates of their own.
+        /// </summary>
+        public uint constrain;
+        /// <summary>
+        /// Must be 0.
+        /// </summary>
+        public uint reserved;
     }
 
     /// <summary>
@@ -507,8 +528,11 @@ namespace Pickcube.Native
     /// Layout (field index: offset): 0 `mode`: 0, 1 `index`: 4, 2 `point`: 8, 3 `distance`: 32,
     /// 4 `rule`: 40, 5 `hit_count`: 44, 6 `hits`: 48, 7 `guide_kind`: 256,
     /// 8 `candidate_count`: 260, 9 `guide_from`: 264, 10 `guide_to`: 288, 11 `guide_centre`: 312,
-    /// 12 `guide_normal`: 336, 13 `guide_radius`: 360, 14 `cursor`: 368, 15 `tolerance`: 392;
-    /// size 400.
+    /// 12 `guide_normal`: 336, 13 `guide_radius`: 360, 14 `cursor`: 368, 15 `tolerance`: 392,
+    /// 16 `constraint`: 400, 17 `constraint_index`: 404, 18 `unconstrained_point`: 408,
+    /// 19 `constraint_from`: 432, 20 `constraint_to`: 456; size 480 (published sizes: 400,
+    /// without the `constraint*` fields, and 480). How much is written follows the
+    /// `struct_size` of the `PickcubeSnapDesc` passed with it (see there).
     /// </summary>
     [StructLayout(LayoutKind.Sequential)]
     public unsafe partial struct PickcubeSnap
@@ -581,6 +605,30 @@ namespace Pickcube.Native
         /// The tolerance used, in world units (a pixel tolerance converted at the cursor).
         /// </summary>
         public double tolerance;
+        /// <summary>
+        /// `PICKCUBE_SNAP_ORTHO` or `PICKCUBE_SNAP_POLAR` when `PickcubeSnapDesc::constrain`
+        /// projected `point` onto that constraint line through the reference point (`mode`,
+        /// `hits`, `index` and the guide stay the winner's); `PICKCUBE_SNAP_NONE` (0) otherwise.
+        /// </summary>
+        public uint constraint;
+        /// <summary>
+        /// The constraint line, numbered as the `index` of that mode's snaps: ortho 0, 1, 2
+        /// (working-plane u, v, normal, or world x, y, z), polar `k` (`k * polar_step_degrees`).
+        /// 0 without a constraint.
+        /// </summary>
+        public uint constraint_index;
+        /// <summary>
+        /// The winner's own point before the projection; zero without a constraint.
+        /// </summary>
+        public PickcubeVec3d unconstrained_point;
+        /// <summary>
+        /// The constraint guide line (dotted in a UI): from the reference point...
+        /// </summary>
+        public PickcubeVec3d constraint_from;
+        /// <summary>
+        /// ... to the constrained `point`. Both zero without a constraint.
+        /// </summary>
+        public PickcubeVec3d constraint_to;
     }
 
     /// <summary>
@@ -1638,8 +1686,8 @@ namespace Pickcube.Native
             new StructLayoutInfo(Api.PICKCUBE_STRUCT_CURSOR_DESC, "PickcubeCursorDesc", typeof(PickcubeCursorDesc), new string[] { "struct_size", "shape", "pick_distance", "orientation", "filter", "priority", "object_mask", "reserved", "coherence", "reserved2", "stickiness" }),
             new StructLayoutInfo(Api.PICKCUBE_STRUCT_CURSOR_STATS, "PickcubeCursorStats", typeof(PickcubeCursorStats), new string[] { "picks", "cache_hits", "exact_computations", "nodes_visited" }),
             new StructLayoutInfo(Api.PICKCUBE_STRUCT_HIT, "PickcubeHit", typeof(PickcubeHit), new string[] { "kind", "element", "object_id", "user_data", "mesh_id", "triangle", "reserved", "point", "normal", "distance", "edge_parameter" }),
-            new StructLayoutInfo(Api.PICKCUBE_STRUCT_SNAP_DESC, "PickcubeSnapDesc", typeof(PickcubeSnapDesc), new string[] { "struct_size", "modes", "priority", "tolerance", "tolerance_unit", "has_camera", "view_projection", "viewport", "has_reference", "has_working_plane", "reference", "plane_origin", "plane_normal", "plane_u_axis", "grid_spacing", "polar_step_degrees", "hysteresis", "apparent_intersections", "object_mask" }),
-            new StructLayoutInfo(Api.PICKCUBE_STRUCT_SNAP, "PickcubeSnap", typeof(PickcubeSnap), new string[] { "mode", "index", "point", "distance", "rule", "hit_count", "hits_0", "guide_kind", "candidate_count", "guide_from", "guide_to", "guide_centre", "guide_normal", "guide_radius", "cursor", "tolerance" }),
+            new StructLayoutInfo(Api.PICKCUBE_STRUCT_SNAP_DESC, "PickcubeSnapDesc", typeof(PickcubeSnapDesc), new string[] { "struct_size", "modes", "priority", "tolerance", "tolerance_unit", "has_camera", "view_projection", "viewport", "has_reference", "has_working_plane", "reference", "plane_origin", "plane_normal", "plane_u_axis", "grid_spacing", "polar_step_degrees", "hysteresis", "apparent_intersections", "object_mask", "constrain", "reserved" }),
+            new StructLayoutInfo(Api.PICKCUBE_STRUCT_SNAP, "PickcubeSnap", typeof(PickcubeSnap), new string[] { "mode", "index", "point", "distance", "rule", "hit_count", "hits_0", "guide_kind", "candidate_count", "guide_from", "guide_to", "guide_centre", "guide_normal", "guide_radius", "cursor", "tolerance", "constraint", "constraint_index", "unconstrained_point", "constraint_from", "constraint_to" }),
             new StructLayoutInfo(Api.PICKCUBE_STRUCT_SNAP_CANDIDATE, "PickcubeSnapCandidate", typeof(PickcubeSnapCandidate), new string[] { "mode", "index", "point", "distance", "rule", "hit_count", "hits_0", "guide_kind", "winner", "sticky", "reserved", "guide_from", "guide_to", "guide_centre", "guide_normal", "guide_radius" }),
             new StructLayoutInfo(Api.PICKCUBE_STRUCT_EDGE_CIRCLE, "PickcubeEdgeCircle", typeof(PickcubeEdgeCircle), new string[] { "edge", "reserved", "centre", "normal", "radius" }),
         };
