@@ -315,7 +315,10 @@ typedef struct PickcubeCursor PickcubeCursor;
 
 /**
  * Snap mode flag: where two edges meet (`index` 0: in 3D; 1: apparent, their projections
- * onto the working plane cross, the point lies on the plane) or an edge pierces a face of
+ * onto the working plane cross, the point lies on the plane; 3: apparent in the camera view
+ * of `PickcubeSnapDesc::view_projection` (`has_camera` = 1), their screen projections cross
+ * within the tolerance of the cursor's pixel but they do not meet in 3D, the point lies on
+ * the edge nearer to the eye at the crossing, the first hit) or an edge pierces a face of
  * another object (`index` 2). Hits: both entities.
  */
 #define PICKCUBE_SNAP_INTERSECTION 16
@@ -874,8 +877,8 @@ typedef struct PickcubeSnapDesc {
    */
   uint32_t tolerance_unit;
   /**
-   * 1: `view_projection` and `viewport` are given (needed for pixel tolerances); 0
-   * (default): ignored.
+   * 1: `view_projection` and `viewport` are given (needed for pixel tolerances; also
+   * gives apparent intersections in the camera view); 0 (default): ignored.
    */
   uint32_t has_camera;
   /**
@@ -895,8 +898,8 @@ typedef struct PickcubeSnapDesc {
   uint32_t has_reference;
   /**
    * 1: the working plane (`plane_origin`, `plane_normal`, `plane_u_axis`, `grid_spacing`)
-   * is given; 0 (default): no grid snaps and no apparent intersections, angle and polar
-   * directions are measured in the world xy plane from +x.
+   * is given; 0 (default): no grid snaps and no apparent intersections in a plane, angle
+   * and polar directions are measured in the world xy plane from +x.
    */
   uint32_t has_working_plane;
   /**
@@ -930,7 +933,10 @@ typedef struct PickcubeSnapDesc {
    */
   double hysteresis;
   /**
-   * 1 (default): report apparent intersections in the working plane; 0: only 3D ones.
+   * 1 (default): report apparent intersections in the working plane (with
+   * `has_working_plane` = 1) and in the camera view (with `has_camera` = 1; the screen
+   * tolerance is the pixel tolerance, or the world tolerance converted to pixels at the
+   * cursor); 0: only 3D ones.
    */
   uint32_t apparent_intersections;
   /**

@@ -657,6 +657,101 @@ fn apparent_intersection_in_the_working_plane() {
 }
 
 #[test]
+fn apparent_intersection_in_the_camera_view() {
+    // Line A in z = 0 along x, line B one unit above along y. Seen from the eye (2, -3, 8),
+    // B's point (2, 4, 1) hides A's point (2, 5, 0): their screen projections cross there.
+    let pts = [
+        DVec3::new(0.0, 5.0, 0.0),
+        DVec3::new(5.0, 5.0, 0.0),
+        DVec3::new(2.0, 3.0, 1.0),
+        DVec3::new(2.0, 6.0, 1.0),
+    ];
+    let mut scene = Scene::new();
+    let mesh = add_mesh(&mut scene, &pts, &[], Some(&[vec![0, 1], vec![2, 3]]));
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let snapshot = scene.commit();
+    let eye = DVec3::new(2.0, -3.0, 8.0);
+    let camera = SnapCamera {
+        view_projection: perspective_gl(0.8, 1.0, 0.1, 100.0)
+            * look_at(eye, DVec3::new(2.0, 5.0, 0.0), DVec3::Z),
+        viewport: DVec2::new(1000.0, 1000.0),
+    };
+    let desc = SnapDesc {
+        camera: Some(camera),
+        ..world_desc(SnapModes::ALL, 0.1)
+    };
+    let mut ctx = SnapContext::new();
+    // Hovering B near the crossing: the point on B, the edge nearer the eye.
+    let p = DVec3::new(2.0, 4.03, 1.02);
+    let s = snap_at(&snapshot, &desc, p, &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Intersection, 3));
+    assert_close(s.point, DVec3::new(2.0, 4.0, 1.0), 1e-9);
+    let (near, far) = (s.hits[0].unwrap(), s.hits[1].unwrap());
+    assert_eq!((near.element, far.element), (1, 0));
+    assert_close(near.point, DVec3::new(2.0, 4.0, 1.0), 1e-9);
+    assert_close(far.point, DVec3::new(2.0, 5.0, 0.0), 1e-9);
+    assert!((near.edge_parameter - 1.0 / 3.0).abs() < 1e-9);
+    let mut out = Vec::new();
+    let b = snap_brute_force(&snapshot, &desc, p, &mut ctx, false, &mut out).unwrap();
+    assert_eq!(Some(s), b);
+    // A pixel tolerance gives the same.
+    let pixels = SnapDesc {
+        tolerance: 8.0,
+        tolerance_unit: ToleranceUnit::Pixels,
+        ..desc
+    };
+    let s = snap_at(&snapshot, &pixels, p, &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Intersection, 3));
+    // Hovering A at the hidden point: the apparent point lies on B, 1.4 away, out of reach.
+    let s = snap_at(&snapshot, &desc, DVec3::new(2.03, 5.0, 0.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::NearEdge);
+    assert_eq!(s.hits[0].unwrap().element, 0);
+    // A ray from the eye at the crossing: the apparent intersection, on the ray.
+    let ray = Ray::new(eye, DVec3::new(2.0, 4.01, 1.0) - eye);
+    let s = cursor()
+        .snap_ray(&snapshot, &ray, &pixels, &mut ctx)
+        .unwrap()
+        .unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Intersection, 3));
+    assert_close(s.point, DVec3::new(2.0, 4.0, 1.0), 1e-9);
+    // Without the camera, or with apparent intersections off: only the edge.
+    for d in [
+        SnapDesc {
+            camera: None,
+            ..desc
+        },
+        SnapDesc {
+            apparent_intersections: false,
+            ..desc
+        },
+    ] {
+        let s = snap_at(&snapshot, &d, p, &mut ctx).unwrap();
+        assert_eq!(s.mode, SnapMode::NearEdge);
+    }
+    // Seen from straight above the lines' projections cross at (2, 5): B's point (2, 5, 1).
+    let top = SnapCamera {
+        view_projection: ortho_gl(-5.0, 5.0, -5.0, 5.0, 0.1, 50.0)
+            * look_at(
+                DVec3::new(2.0, 5.0, 10.0),
+                DVec3::new(2.0, 5.0, 0.0),
+                DVec3::Y,
+            ),
+        viewport: DVec2::new(1000.0, 1000.0),
+    };
+    let d = SnapDesc {
+        camera: Some(top),
+        ..desc
+    };
+    let s = snap_at(&snapshot, &d, DVec3::new(2.02, 5.03, 1.0), &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Intersection, 3));
+    assert_close(s.point, DVec3::new(2.0, 5.0, 1.0), 1e-9);
+    // Edges that meet in 3D are a 3D intersection (index 0), not an apparent one.
+    let (sk, _, _) = sketch_scene();
+    let s = snap_at(&sk, &d, DVec3::new(1.52, 0.03, 0.0), &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Intersection, 0));
+}
+
+#[test]
 fn parallel_ortho_polar_grid_and_special_points() {
     let (snapshot, object, _) = sketch_scene();
     let mut ctx = SnapContext::new();
@@ -1308,11 +1403,32 @@ fn desc_strategy() -> impl Strategy<Value = SnapDesc> {
         prop_oneof![Just(0.0f64), 0.1f64..0.5],
         any::<bool>(),
         any::<bool>(),
+        0u8..4,
     )
         .prop_map(
-            |(bits, tol, reference, plane, hysteresis, near_first, constrain)| SnapDesc {
+            |(bits, tol, reference, plane, hysteresis, near_first, constrain, camera)| SnapDesc {
                 modes: SnapModes::from_bits(bits | 1).unwrap(),
-                tolerance: tol,
+                // Camera 0: none; 1: perspective, world tolerance; 2: perspective, pixels
+                // (about the same size at the scene); 3: orthographic, world tolerance.
+                tolerance: if camera == 2 { tol * 100.0 } else { tol },
+                tolerance_unit: if camera == 2 {
+                    ToleranceUnit::Pixels
+                } else {
+                    ToleranceUnit::World
+                },
+                camera: match camera {
+                    0 => None,
+                    3 => Some(SnapCamera {
+                        view_projection: ortho_gl(-6.0, 6.0, -6.0, 6.0, 0.1, 50.0)
+                            * look_at(DVec3::new(4.0, -9.0, 7.0), DVec3::ZERO, DVec3::Z),
+                        viewport: DVec2::new(1000.0, 800.0),
+                    }),
+                    _ => Some(SnapCamera {
+                        view_projection: perspective_gl(0.8, 1.25, 0.1, 100.0)
+                            * look_at(DVec3::new(3.0, -9.0, 7.0), DVec3::ZERO, DVec3::Z),
+                        viewport: DVec2::new(1000.0, 800.0),
+                    }),
+                },
                 reference,
                 working_plane: plane.then(|| WorkingPlane {
                     origin: DVec3::new(0.1, -0.2, 0.25),
@@ -1424,7 +1540,9 @@ proptest! {
             prop_assert!(same_candidates(&fast, &slow), "ray {ray:?}:\nfast {fast:#?}\nslow {slow:#?}");
             prop_assert_eq!(a, b);
             for c in &fast {
-                prop_assert!(c.distance <= desc.tolerance * (1.0 + desc.hysteresis));
+                if desc.tolerance_unit == ToleranceUnit::World {
+                    prop_assert!(c.distance <= desc.tolerance * (1.0 + desc.hysteresis));
+                }
                 prop_assert!(desc.modes.contains(c.mode));
             }
             let a = pickcube::snap::snap_ray(&snapshot, &desc, &ray, &mut fast_ctx, &mut counters).unwrap();
@@ -1503,8 +1621,9 @@ proptest! {
                 }
             }
         }
+        let tolerance = desc.world_tolerance(p).unwrap_or(f64::INFINITY);
         for c in &out {
-            prop_assert!(c.distance <= desc.tolerance);
+            prop_assert!(c.distance <= tolerance);
             prop_assert!((c.point.distance(p) - c.distance).abs() <= 1e-9 * (1.0 + p.length()));
             prop_assert!(desc.modes.contains(c.mode));
         }

@@ -441,8 +441,8 @@ namespace Pickcube.Native
         /// </summary>
         public uint tolerance_unit;
         /// <summary>
-        /// 1: `view_projection` and `viewport` are given (needed for pixel tolerances); 0
-        /// (default): ignored.
+        /// 1: `view_projection` and `viewport` are given (needed for pixel tolerances; also
+        /// gives apparent intersections in the camera view); 0 (default): ignored.
         /// </summary>
         public uint has_camera;
         /// <summary>
@@ -462,8 +462,8 @@ namespace Pickcube.Native
         public uint has_reference;
         /// <summary>
         /// 1: the working plane (`plane_origin`, `plane_normal`, `plane_u_axis`, `grid_spacing`)
-        /// is given; 0 (default): no grid snaps and no apparent intersections, angle and polar
-        /// directions are measured in the world xy plane from +x.
+        /// is given; 0 (default): no grid snaps and no apparent intersections in a plane, angle
+        /// and polar directions are measured in the world xy plane from +x.
         /// </summary>
         public uint has_working_plane;
         /// <summary>
@@ -497,7 +497,10 @@ namespace Pickcube.Native
         /// </summary>
         public double hysteresis;
         /// <summary>
-        /// 1 (default): report apparent intersections in the working plane; 0: only 3D ones.
+        /// 1 (default): report apparent intersections in the working plane (with
+        /// `has_working_plane` = 1) and in the camera view (with `has_camera` = 1; the screen
+        /// tolerance is the pixel tolerance, or the world tolerance converted to pixels at the
+        /// cursor); 0: only 3D ones.
         /// </summary>
         public uint apparent_intersections;
         /// <summary>
@@ -923,7 +926,10 @@ namespace Pickcube.Native
         public const uint PICKCUBE_SNAP_ANGLE = 8;
         /// <summary>
         /// Snap mode flag: where two edges meet (`index` 0: in 3D; 1: apparent, their projections
-        /// onto the working plane cross, the point lies on the plane) or an edge pierces a face of
+        /// onto the working plane cross, the point lies on the plane; 3: apparent in the camera view
+        /// of `PickcubeSnapDesc::view_projection` (`has_camera` = 1), their screen projections cross
+        /// within the tolerance of the cursor's pixel but they do not meet in 3D, the point lies on
+        /// the edge nearer to the eye at the crossing, the first hit) or an edge pierces a face of
         /// another object (`index` 2). Hits: both entities.
         /// </summary>
         public const uint PICKCUBE_SNAP_INTERSECTION = 16;

@@ -134,7 +134,10 @@ pub const PICKCUBE_SNAP_CENTER: u32 = 0x4;
 /// the angle in degrees, from the working plane's u axis). Hit: the edge; guide: the circle.
 pub const PICKCUBE_SNAP_ANGLE: u32 = 0x8;
 /// Snap mode flag: where two edges meet (`index` 0: in 3D; 1: apparent, their projections
-/// onto the working plane cross, the point lies on the plane) or an edge pierces a face of
+/// onto the working plane cross, the point lies on the plane; 3: apparent in the camera view
+/// of `PickcubeSnapDesc::view_projection` (`has_camera` = 1), their screen projections cross
+/// within the tolerance of the cursor's pixel but they do not meet in 3D, the point lies on
+/// the edge nearer to the eye at the crossing, the first hit) or an edge pierces a face of
 /// another object (`index` 2). Hits: both entities.
 pub const PICKCUBE_SNAP_INTERSECTION: u32 = 0x10;
 /// Snap mode flag: the foot of the perpendicular from the reference point onto an edge or
@@ -493,8 +496,8 @@ pub struct PickcubeSnapDesc {
     /// `PICKCUBE_TOLERANCE_WORLD` (default) or `PICKCUBE_TOLERANCE_PIXELS` (needs
     /// `has_camera` = 1).
     pub tolerance_unit: u32,
-    /// 1: `view_projection` and `viewport` are given (needed for pixel tolerances); 0
-    /// (default): ignored.
+    /// 1: `view_projection` and `viewport` are given (needed for pixel tolerances; also
+    /// gives apparent intersections in the camera view); 0 (default): ignored.
     pub has_camera: u32,
     /// World to clip space (projection * view) as 16 doubles in **column-major** order
     /// (`m[4 * column + row]`, as `PickcubeTransform`), OpenGL or D3D depth convention:
@@ -506,8 +509,8 @@ pub struct PickcubeSnapDesc {
     /// 0 (default): perpendicular, parallel, ortho and polar produce nothing.
     pub has_reference: u32,
     /// 1: the working plane (`plane_origin`, `plane_normal`, `plane_u_axis`, `grid_spacing`)
-    /// is given; 0 (default): no grid snaps and no apparent intersections, angle and polar
-    /// directions are measured in the world xy plane from +x.
+    /// is given; 0 (default): no grid snaps and no apparent intersections in a plane, angle
+    /// and polar directions are measured in the world xy plane from +x.
     pub has_working_plane: u32,
     /// The reference point, world space; finite, |coordinates| <= 1e15.
     pub reference: PickcubeVec3d,
@@ -525,7 +528,10 @@ pub struct PickcubeSnapDesc {
     /// Hysteresis as a fraction of the tolerance, in [0, 1]; 0 (default) disables it. See
     /// the ranking above.
     pub hysteresis: f64,
-    /// 1 (default): report apparent intersections in the working plane; 0: only 3D ones.
+    /// 1 (default): report apparent intersections in the working plane (with
+    /// `has_working_plane` = 1) and in the camera view (with `has_camera` = 1; the screen
+    /// tolerance is the pixel tolerance, or the world tolerance converted to pixels at the
+    /// cursor); 0: only 3D ones.
     pub apparent_intersections: u32,
     /// Objects are considered when `object_mask & object's mask != 0`. Default `0xFFFFFFFF`.
     pub object_mask: u32,

@@ -7,6 +7,7 @@ use glam::{DAffine3, DVec2, DVec3};
 use super::context::SnapContext;
 use super::features::{CircleFit, EdgeShape, FeatureKind, closest_on_polyline};
 use super::gather::{GSegment, GTriangle, Gathered};
+use super::view::{View, closest_segment_line};
 use super::{SnapCandidate, SnapDesc, SnapGuide, SnapIdentity, SnapMode, SnapRule};
 use crate::geom;
 use crate::query::{EntityKind, Hit, NO_INDEX};
@@ -49,6 +50,8 @@ pub(crate) struct Setup {
     pub need_segments: bool,
     pub need_faces: bool,
     pub need_features: bool,
+    /// The camera view for apparent intersections in it.
+    pub view: Option<View>,
 }
 
 impl Setup {
@@ -79,7 +82,7 @@ impl Setup {
                 grid: wp.grid_spacing,
             }
         });
-        Self {
+        let mut setup = Self {
             desc: *desc,
             position,
             tolerance,
@@ -93,7 +96,10 @@ impl Setup {
             need_segments,
             need_faces,
             need_features,
-        }
+            view: None,
+        };
+        setup.view = View::new(&setup);
+        setup
     }
 
     /// The working-plane normal when apparent intersections are wanted.
@@ -568,6 +574,82 @@ pub(crate) fn generate(
                         m,
                         [Some(hx), Some(hy)],
                         1,
+                        SnapGuide::None,
+                    );
+                }
+            }
+        }
+        // Apparent intersections in the camera view: the screen projections cross within
+        // the radius of the cursor's pixel; the point is on the edge nearer to the eye.
+        if let Some(view) = &setup.view {
+            let world = |p: DVec3| position + p;
+            let vs = nearest_segments(&g.view_segments, |s| {
+                view.segment_distance(world(s.a), world(s.b))
+                    .unwrap_or(f64::INFINITY)
+            });
+            for (x_i, x) in vs.iter().enumerate() {
+                for y in &vs[x_i + 1..] {
+                    if same_polyline_neighbours(x, y) {
+                        continue;
+                    }
+                    let (Some((p0, p1)), Some((q0, q1))) = (
+                        view.project_segment(world(x.a), world(x.b)),
+                        view.project_segment(world(y.a), world(y.b)),
+                    ) else {
+                        continue;
+                    };
+                    let (d1, d2) = (p1 - p0, q1 - q0);
+                    let denom = d1.perp_dot(d2);
+                    if !(denom.abs() > 1e-12 * d1.length() * d2.length()) {
+                        continue;
+                    }
+                    let w = q0 - p0;
+                    let (s, t) = (w.perp_dot(d2) / denom, w.perp_dot(d1) / denom);
+                    if !((0.0..=1.0).contains(&s) && (0.0..=1.0).contains(&t)) {
+                        continue;
+                    }
+                    let crossing = p0 + d1 * s;
+                    if crossing.distance(view.cursor) > view.radius {
+                        continue;
+                    }
+                    let Some((o, d)) = view.line_through(crossing) else {
+                        continue;
+                    };
+                    let o = o - position;
+                    let sx = closest_segment_line(x.a, x.b, o, d);
+                    let sy = closest_segment_line(y.a, y.b, o, d);
+                    let px = x.a + (x.b - x.a) * sx;
+                    let py = y.a + (y.b - y.a) * sy;
+                    if px.distance(py) <= setup.gap {
+                        continue; // they meet in 3D: reported as such
+                    }
+                    let (near, far) = if (py - o).dot(d) < (px - o).dot(d) {
+                        ((y, sy, py), (x, sx, px))
+                    } else {
+                        ((x, sx, px), (y, sy, py))
+                    };
+                    if !sink.in_range(SnapMode::Intersection, near.2) {
+                        continue;
+                    }
+                    let hn = edge_hit(
+                        instance_of(near.0.obj),
+                        position,
+                        near.0.edge,
+                        near.0.segment as f64 + near.1,
+                        near.2,
+                    );
+                    let hf = edge_hit(
+                        instance_of(far.0.obj),
+                        position,
+                        far.0.edge,
+                        far.0.segment as f64 + far.1,
+                        far.2,
+                    );
+                    sink.offer(
+                        SnapMode::Intersection,
+                        near.2,
+                        [Some(hn), Some(hf)],
+                        3,
                         SnapGuide::None,
                     );
                 }

@@ -10,6 +10,7 @@ use super::SnapDesc;
 use super::candidates::Setup;
 use super::context::SnapContext;
 use super::features::MeshFeatures;
+use super::view::View;
 use crate::bvh::{TraversalCounters, boxes_overlap, ray_box_entry, traverse};
 use crate::error::Result;
 use crate::geom;
@@ -80,6 +81,9 @@ pub(crate) struct Gathered {
     /// Segments whose projection onto the working plane comes within the radius of the
     /// cursor's projection (for apparent intersections).
     pub line_segments: Vec<GSegment>,
+    /// Segments whose screen projection comes within the radius of the cursor's pixel (for
+    /// apparent intersections in the camera view).
+    pub view_segments: Vec<GSegment>,
     pub special: Vec<GSpecial>,
 }
 
@@ -91,6 +95,7 @@ impl Gathered {
         self.triangles.clear();
         self.features.clear();
         self.line_segments.clear();
+        self.view_segments.clear();
         self.special.clear();
     }
 
@@ -100,6 +105,8 @@ impl Gathered {
         self.segments
             .sort_unstable_by_key(|s| (s.obj, s.edge, s.segment));
         self.line_segments
+            .sort_unstable_by_key(|s| (s.obj, s.edge, s.segment));
+        self.view_segments
             .sort_unstable_by_key(|s| (s.obj, s.edge, s.segment));
         self.triangles.sort_unstable_by_key(|t| (t.obj, t.triangle));
         self.features.sort_unstable_by_key(|f| (f.obj, f.feature));
@@ -138,6 +145,12 @@ mod exact {
             .0
             .length()
             <= radius
+    }
+
+    /// The segment's screen projection within the view radius of the cursor's pixel.
+    #[inline]
+    pub fn segment_in_view(view: &View, position: DVec3, a: DVec3, b: DVec3) -> bool {
+        view.segment_near(position + a, position + b)
     }
 
     /// The segment's projection onto the plane within `radius` of the cursor's projection.
@@ -233,11 +246,42 @@ pub(crate) fn gather(
             }
         });
     }
-    let mut all: Vec<u32> = slots.iter().chain(line_slots.iter()).copied().collect();
+    let mut view_slots: Vec<u32> = Vec::new();
+    if let Some(view) = &setup.view {
+        let mm = view.object_matrix(&glam::DAffine3::IDENTITY);
+        let bound = |lo: DVec3, hi: DVec3| {
+            if view.box_near(&mm, lo, hi) {
+                0.0
+            } else {
+                f64::INFINITY
+            }
+        };
+        let mut key = f64::INFINITY;
+        traverse(&tree.tree, &mut key, counters, bound, |first, count, _| {
+            for i in first..first + count {
+                let slot = tree.slots[i];
+                let Some(instance) = snapshot.slot(slot) else {
+                    continue;
+                };
+                if object_needed(instance, setup)
+                    && bound(instance.world_min, instance.world_max) == 0.0
+                {
+                    view_slots.push(slot);
+                }
+            }
+        });
+    }
+    let mut all: Vec<u32> = slots
+        .iter()
+        .chain(line_slots.iter())
+        .chain(view_slots.iter())
+        .copied()
+        .collect();
     all.sort_unstable();
     all.dedup();
     slots.sort_unstable();
     line_slots.sort_unstable();
+    view_slots.sort_unstable();
     for (obj, &slot) in all.iter().enumerate() {
         let instance = snapshot.slot(slot).expect("gathered slots are live");
         let features = if setup.need_features || setup.need_segments {
@@ -256,6 +300,9 @@ pub(crate) fn gather(
         }
         if line_slots.binary_search(&slot).is_ok() {
             gather_line(instance, &object, obj, setup, counters, out);
+        }
+        if view_slots.binary_search(&slot).is_ok() {
+            gather_view(instance, &object, obj, setup, counters, out);
         }
     }
     gather_special(snapshot, setup, ctx, false, out);
@@ -380,6 +427,52 @@ fn gather_line(
                 let (a, b) = (object.vertex(s.a), object.vertex(s.b));
                 if exact::segment_near_normal_line(a, b, n, r) {
                     out.line_segments.push(GSegment {
+                        obj,
+                        edge: s.edge,
+                        segment: s.segment,
+                        ia: s.a,
+                        ib: s.b,
+                        a,
+                        b,
+                    });
+                }
+            }
+        },
+    );
+}
+
+fn gather_view(
+    instance: &ObjectInstance,
+    object: &ObjectFrame<'_>,
+    obj: u32,
+    setup: &Setup,
+    counters: &mut TraversalCounters,
+    out: &mut Gathered,
+) {
+    let Some(view) = &setup.view else {
+        return;
+    };
+    let trees = &instance.mesh.trees;
+    let mm = view.object_matrix(&instance.to_world);
+    let bound = |lo: DVec3, hi: DVec3| {
+        if view.box_near(&mm, lo, hi) {
+            0.0
+        } else {
+            f64::INFINITY
+        }
+    };
+    let mut key = f64::INFINITY;
+    traverse(
+        &trees.edges,
+        &mut key,
+        counters,
+        bound,
+        |first, count, _| {
+            for i in first..first + count {
+                let s = trees.edge_segments[i];
+                let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+                if exact::segment_in_view(view, setup.position, a, b) {
+                    out.view_segments.push(GSegment {
                         obj,
                         edge: s.edge,
                         segment: s.segment,
@@ -534,6 +627,24 @@ pub(crate) fn gather_brute_force(
                         obj,
                         feature: i as u32,
                     });
+                }
+            }
+        }
+        if let Some(view) = &setup.view {
+            for e in 0..topology.edge_count() {
+                for (k, w) in topology.edge(e).windows(2).enumerate() {
+                    let (a, b) = (object.vertex(w[0]), object.vertex(w[1]));
+                    if exact::segment_in_view(view, setup.position, a, b) {
+                        out.view_segments.push(GSegment {
+                            obj,
+                            edge: e as u32,
+                            segment: k as u32,
+                            ia: w[0],
+                            ib: w[1],
+                            a,
+                            b,
+                        });
+                    }
                 }
             }
         }

@@ -100,6 +100,7 @@ mod context;
 mod features;
 mod gather;
 mod ray;
+mod view;
 
 use std::cmp::Ordering;
 
@@ -141,8 +142,8 @@ impl SnapModes {
     ///
     /// cbindgen:ignore
     pub const ANGLE: Self = Self(1 << 3);
-    /// Intersections of two edges (3D, apparent in the working plane) and of an edge with a
-    /// face of another object. Only the [`MAX_INTERSECTION_PRIMITIVES`] segments and
+    /// Intersections of two edges (3D, apparent in the working plane, apparent in the camera
+    /// view) and of an edge with a face of another object. Only the [`MAX_INTERSECTION_PRIMITIVES`] segments and
     /// triangles nearest to the cursor are paired, which bounds the cost in dense regions.
     ///
     /// cbindgen:ignore
@@ -246,8 +247,10 @@ pub enum SnapMode {
     /// A point at `index` degrees on a circular edge. Hit: the edge; guide: the circle.
     Angle = 1 << 3,
     /// Where two edges meet (index 0: in 3D; 1: apparent, their projections onto the working
-    /// plane cross, the point lies on the plane) or an edge pierces a face of another object
-    /// (index 2). Hits: both entities.
+    /// plane cross, the point lies on the plane; 3: apparent in the camera view, their screen
+    /// projections cross within the tolerance of the cursor's pixel, the point lies on the
+    /// edge nearer to the eye at the crossing, the first hit) or an edge pierces a face of
+    /// another object (index 2). Hits: both entities.
     Intersection = 1 << 4,
     /// The foot of the perpendicular from the reference point onto an edge or face. Hit: the
     /// entity; guide: the line from the reference point to the foot.
@@ -599,7 +602,10 @@ pub struct SnapDesc {
     pub polar_step_degrees: f64,
     /// Hysteresis as a fraction of the tolerance, in `[0, 1]`; 0 disables it.
     pub hysteresis: f64,
-    /// Whether to report apparent intersections in the working plane.
+    /// Whether to report apparent intersections: in the working plane (when given) and in
+    /// the view of [`SnapDesc::camera`] (when given; see [`SnapMode::Intersection`], index 3:
+    /// the screen tolerance is the pixel tolerance, or the world tolerance converted to pixels
+    /// at the cursor).
     pub apparent_intersections: bool,
     /// Objects are considered when `object.mask & object_mask != 0`.
     pub object_mask: u32,

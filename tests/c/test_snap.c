@@ -639,6 +639,52 @@ static void test_constrain(void) {
     pickcube_scene_release(scene);
 }
 
+/* Apparent intersections in the camera view: line A in z = 0 along x, line B one unit above
+ * along y, seen from above (orthographic, looking down -z: 1 pixel = 0.02 world units). */
+static void test_camera_apparent_intersection(void) {
+    const float xyz[] = {0, 5, 0, 5, 5, 0, 2, 3, 1, 2, 6, 1};
+    const uint32_t offsets[] = {0, 2, 4}, indices[] = {0, 1, 2, 3};
+    PickcubeScene *scene = wire_scene(xyz, 4, offsets, indices, 2, NULL, NULL);
+    PickcubeCursor *cursor = pc_cursor(0.05);
+    PickcubeSnapDesc d = snap_desc(0.1);
+    PickcubeSnap s;
+    PickcubeRay ray;
+    /* Without a camera: the nearest point of B. */
+    s = snap_at(cursor, scene, 2.02, 5.03, 1.0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_NEAR_EDGE && s.hits[0].element == 1);
+    /* With it: B hides A at (2, 5); the point is on B, the edge nearer the eye. */
+    d.has_camera = 1;
+    d.view_projection[0] = 0.1;
+    d.view_projection[5] = 0.1;
+    d.view_projection[10] = -0.1;
+    d.viewport[0] = 1000;
+    d.viewport[1] = 1000;
+    s = snap_at(cursor, scene, 2.02, 5.03, 1.0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_INTERSECTION && s.index == 3);
+    CHECK_VEC(s.point, 2, 5, 1, EPS);
+    CHECK(s.hit_count == 2 && s.hits[0].element == 1 && s.hits[1].element == 0);
+    CHECK_VEC(s.hits[1].point, 2, 5, 0, EPS);
+    /* The same in pixels (5 px = 0.1 world units). */
+    d.tolerance = 5;
+    d.tolerance_unit = PICKCUBE_TOLERANCE_PIXELS;
+    s = snap_at(cursor, scene, 2.02, 5.03, 1.0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_INTERSECTION && s.index == 3);
+    CHECK_NEAR(s.tolerance, 0.1, 1e-12);
+    /* A view ray straight down at the crossing. */
+    ray.origin = pc_vec(2.01, 5.01, 10);
+    ray.direction = pc_vec(0, 0, -1);
+    ray.max_distance = INFINITY;
+    CHECK_OK(pickcube_cursor_snap_ray(cursor, scene, &ray, &d, &s));
+    CHECK(s.mode == PICKCUBE_SNAP_INTERSECTION && s.index == 3);
+    CHECK_VEC(s.point, 2, 5, 1, EPS);
+    /* Apparent intersections off: only the edge. */
+    d.apparent_intersections = 0;
+    s = snap_at(cursor, scene, 2.02, 5.03, 1.0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_NEAR_EDGE);
+    pickcube_cursor_release(cursor);
+    pickcube_scene_release(scene);
+}
+
 /* Pixel tolerance: with the identity view-projection and a 200 x 200 viewport a pixel is
  * 0.01 world units at any depth. */
 static void test_pixel_tolerance(void) {
@@ -1405,6 +1451,7 @@ int main(void) {
     RUN(test_ray_and_grid);
     RUN(test_ray_over_hole);
     RUN(test_constrain);
+    RUN(test_camera_apparent_intersection);
     RUN(test_pixel_tolerance);
     RUN(test_hysteresis);
     RUN(test_candidates);
