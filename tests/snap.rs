@@ -1535,8 +1535,20 @@ proptest! {
             }
             // From outside the scene through a point near the geometry.
             let ray = Ray::new(through - dir.normalize() * 8.0, dir);
-            let a = pickcube::snap::snap_ray_candidates(&snapshot, &desc, &ray, &mut fast_ctx, &mut counters, &mut fast).unwrap();
-            let b = pickcube::snap::snap_ray_brute_force(&snapshot, &desc, &ray, &mut slow_ctx, false, &mut slow).unwrap();
+            let a = pickcube::snap::snap_ray_candidates(&snapshot, &desc, &ray, &mut fast_ctx, &mut counters, &mut fast);
+            let b = pickcube::snap::snap_ray_brute_force(&snapshot, &desc, &ray, &mut slow_ctx, false, &mut slow);
+            let (a, b) = match (a, b) {
+                (Ok(a), Ok(b)) => (a, b),
+                (Err(x), Err(y)) => {
+                    // A primary position behind the camera (pixel tolerance): both fail alike.
+                    prop_assert_eq!(x.kind(), y.kind());
+                    continue;
+                }
+                (a, b) => {
+                    prop_assert!(false, "ray {ray:?}: {a:?} vs {b:?}");
+                    unreachable!()
+                }
+            };
             prop_assert!(same_candidates(&fast, &slow), "ray {ray:?}:\nfast {fast:#?}\nslow {slow:#?}");
             prop_assert_eq!(a, b);
             for c in &fast {
@@ -1632,6 +1644,219 @@ proptest! {
             if first.mode.is_near() {
                 prop_assert!(out.iter().all(|c| c.mode.is_near()));
             }
+        }
+    }
+}
+
+/// Snaps along a path with a cached and an uncached context: identical candidate lists and
+/// results. Returns the cached context's neutral-zone hits.
+fn cached_equals_uncached(snapshot: &Snapshot, desc: &SnapDesc, path: &[DVec3]) -> u64 {
+    let mut cached = SnapContext::new();
+    let mut uncached = SnapContext::new();
+    uncached.coherence = false;
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    let mut counters = Default::default();
+    for &p in path {
+        let x = snap_candidates(snapshot, desc, p, &mut cached, &mut counters, &mut a).unwrap();
+        let y = snap_candidates(snapshot, desc, p, &mut uncached, &mut counters, &mut b).unwrap();
+        assert!(
+            same_candidates(&a, &b),
+            "at {p}:\ncached {a:#?}\nuncached {b:#?}"
+        );
+        assert_eq!(x, y, "at {p}");
+        let x = pickcube::snap::snap(snapshot, desc, p, &mut cached, &mut counters).unwrap();
+        let y = pickcube::snap::snap(snapshot, desc, p, &mut uncached, &mut counters).unwrap();
+        assert_eq!(x, y, "at {p}");
+    }
+    assert_eq!(uncached.neutral_zone_hits(), 0);
+    cached.neutral_zone_hits()
+}
+
+#[test]
+fn snapping_reuses_the_neutral_zone_and_equals_uncached_snaps() {
+    let (pts, tris) = plate_with_hole(16);
+    let (sp, sl) = sketch();
+    let mut scene = Scene::new();
+    let plate = add_mesh(&mut scene, &pts, &tris, None);
+    let sketch_mesh = add_mesh(&mut scene, &sp, &[], Some(&sl));
+    let plate_object = scene.add_object(plate, DAffine3::IDENTITY, 1).unwrap();
+    scene
+        .add_object(
+            sketch_mesh,
+            DAffine3::from_translation(DVec3::new(0.0, 12.0, 2.0)),
+            2,
+        )
+        .unwrap();
+    let snapshot = scene.commit();
+    // Hover high above the plate, descend onto the top face, cross the hole and the corner,
+    // and rise again; grid, ortho and polar snaps stay on throughout.
+    let mut path = Vec::new();
+    for i in 0..400 {
+        let t = i as f64 / 399.0;
+        let z = 2.0 + 6.0 * (2.0 * t - 1.0).abs().powi(3);
+        path.push(DVec3::new(
+            1.0 + 9.5 * t,
+            1.0 + 4.0 * t + 2.0 * (7.0 * t).sin(),
+            z,
+        ));
+    }
+    let desc = SnapDesc {
+        reference: Some(DVec3::new(3.0, 3.0, 2.0)),
+        working_plane: Some(WorkingPlane {
+            origin: DVec3::new(0.0, 0.0, 2.0),
+            ..WorkingPlane::xy(0.5)
+        }),
+        ..world_desc(SnapModes::ALL, 0.1)
+    };
+    let hits = cached_equals_uncached(&snapshot, &desc, &path);
+    assert!(hits > 100, "the zone answered only {hits} of 800 snaps");
+    // Pixel tolerance with a camera, special points and hysteresis.
+    let camera = SnapCamera {
+        view_projection: perspective_gl(0.8, 1.0, 0.1, 200.0)
+            * look_at(
+                DVec3::new(5.0, -20.0, 30.0),
+                DVec3::new(5.0, 5.0, 0.0),
+                DVec3::Z,
+            ),
+        viewport: DVec2::new(1000.0, 1000.0),
+    };
+    let pixels = SnapDesc {
+        tolerance: 6.0,
+        tolerance_unit: ToleranceUnit::Pixels,
+        camera: Some(camera),
+        hysteresis: 0.3,
+        ..desc
+    };
+    assert!(cached_equals_uncached(&snapshot, &pixels, &path) > 100);
+
+    // Through a cursor: the cache hits show in the statistics; a cursor with coherence off
+    // gives the same snaps without them.
+    let mut on = cursor();
+    let mut off = Cursor::with_options(
+        PickRequest::default(),
+        pickcube::CursorOptions {
+            coherence: false,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let (mut c_on, mut c_off) = (SnapContext::new(), SnapContext::new());
+    c_on.special_points
+        .set(plate_object, &[DVec3::new(9.0, 3.0, 5.0)])
+        .unwrap();
+    c_off
+        .special_points
+        .set(plate_object, &[DVec3::new(9.0, 3.0, 5.0)])
+        .unwrap();
+    for (i, &p) in path.iter().enumerate() {
+        if i == 200 {
+            // Changing the special points drops the zone.
+            for c in [&mut c_on, &mut c_off] {
+                c.special_points
+                    .set(plate_object, &[DVec3::new(6.0, 3.5, 4.0)])
+                    .unwrap();
+            }
+        }
+        let a = on.snap(&snapshot, p, &desc, &mut c_on).unwrap();
+        let b = off.snap(&snapshot, p, &desc, &mut c_off).unwrap();
+        assert_eq!(a, b, "at {p}");
+    }
+    assert!(on.stats().cache_hits > 100, "{:?}", on.stats());
+    assert_eq!(off.stats().cache_hits, 0);
+    assert_eq!(c_off.neutral_zone_hits(), 0);
+    assert!(c_on.neutral_zone_measurements() > 0);
+
+    // A hand moving about a room (inside a 20-unit box, away from the walls, then up to a
+    // corner): the zone skips the room's trees, so the cached cursor visits fewer nodes.
+    let s = 10.0;
+    let corners: Vec<DVec3> = (0..8)
+        .map(|k| {
+            DVec3::new(
+                if k & 1 == 0 { -s } else { s },
+                if k & 2 == 0 { -s } else { s },
+                if k & 4 == 0 { -s } else { s },
+            )
+        })
+        .collect();
+    let room_tris = [
+        0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6,
+        1, 3, 5, 3, 7, 5,
+    ];
+    let mut room_scene = Scene::new();
+    let room = add_mesh(&mut room_scene, &corners, &room_tris, None);
+    room_scene.add_object(room, DAffine3::IDENTITY, 0).unwrap();
+    let room_snapshot = room_scene.commit();
+    let hand: Vec<DVec3> = (0..300)
+        .map(|i| {
+            let t = i as f64 / 299.0;
+            let wander = DVec3::new(3.0 * (5.0 * t).sin(), 2.0 * (3.0 * t).cos(), -1.0 + 2.0 * t);
+            wander.lerp(DVec3::splat(9.95), t.powi(8))
+        })
+        .collect();
+    let room_desc = world_desc(SnapModes::ALL, 0.1);
+    assert!(cached_equals_uncached(&room_snapshot, &room_desc, &hand) > 250);
+    let (mut on, mut off) = (
+        cursor(),
+        Cursor::with_options(
+            PickRequest::default(),
+            pickcube::CursorOptions {
+                coherence: false,
+                ..Default::default()
+            },
+        )
+        .unwrap(),
+    );
+    let (mut c_on, mut c_off) = (SnapContext::new(), SnapContext::new());
+    let mut last = None;
+    for &p in &hand {
+        let a = on.snap(&room_snapshot, p, &room_desc, &mut c_on).unwrap();
+        let b = off.snap(&room_snapshot, p, &room_desc, &mut c_off).unwrap();
+        assert_eq!(a, b);
+        last = a;
+    }
+    assert_eq!(last.unwrap().mode, SnapMode::Endpoint);
+    assert!(
+        on.stats().nodes_visited * 2 < off.stats().nodes_visited,
+        "{:?} vs {:?}",
+        on.stats(),
+        off.stats()
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100))]
+
+    #[test]
+    fn cached_snaps_equal_uncached_along_random_walks(
+        scene_desc in scene_strategy(),
+        desc in desc_strategy(),
+        start in near_grid_point(),
+        steps in prop::collection::vec((-0.06f64..0.06, -0.06f64..0.06, -0.06f64..0.06), 5..40),
+        edit_at in 0usize..40,
+    ) {
+        let Some((mut scene, objects)) = build(&scene_desc) else {
+            return Ok(());
+        };
+        let mut snapshot = scene.commit();
+        let mut cached = SnapContext::new();
+        let mut uncached = SnapContext::new();
+        uncached.coherence = false;
+        let (mut a, mut b, mut slow) = (Vec::new(), Vec::new(), Vec::new());
+        let mut counters = Default::default();
+        let mut p = start;
+        for (i, (x, y, z)) in steps.into_iter().enumerate() {
+            if i == edit_at {
+                // An edit: the first object moves a little.
+                scene.set_transform(objects[0], DAffine3::from_translation(DVec3::new(0.05, 0.0, 0.02))).unwrap();
+                snapshot = scene.commit();
+            }
+            p += DVec3::new(x, y, z);
+            let r = snap_candidates(&snapshot, &desc, p, &mut cached, &mut counters, &mut a).unwrap();
+            let s = snap_candidates(&snapshot, &desc, p, &mut uncached, &mut counters, &mut b).unwrap();
+            prop_assert!(same_candidates(&a, &b), "at {p}:\ncached {a:#?}\nuncached {b:#?}");
+            prop_assert_eq!(r, s);
+            let o = snap_brute_force(&snapshot, &desc, p, &mut SnapContext::new(), false, &mut slow).unwrap();
+            prop_assert_eq!(r, o);
         }
     }
 }

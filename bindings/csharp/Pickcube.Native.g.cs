@@ -259,7 +259,8 @@ namespace Pickcube.Native
         /// </summary>
         public ulong picks;
         /// <summary>
-        /// Picks answered from the coherence cache without exact recomputation.
+        /// Picks answered from the coherence cache without exact recomputation, and snaps whose
+        /// search around the cursor the snap neutral zone skipped (see `pickcube_cursor_snap()`).
         /// </summary>
         public ulong cache_hits;
         /// <summary>
@@ -1493,9 +1494,16 @@ namespace Pickcube.Native
         /// feature caches (recognised circles, midpoints, face centroids; built once per mesh on
         /// first use), its special points and exact circles, the straight edges it hovered recently
         /// (for `PICKCUBE_SNAP_EXTENSION` and `_PARALLEL`; this call updates them) and the previous
-        /// winner (for hysteresis; this call updates it). Snapping a different scene than the last
-        /// call forgets the hover history and the previous winner. Counts in the statistics like a
-        /// pick.
+        /// winner (for hysteresis; this call updates it), and its snap neutral zone: when a snap finds
+        /// nothing from the geometry around the cursor, the distance to the nearest vertex, edge,
+        /// face, snap feature and special point it could have found is measured, and while the
+        /// cursor stays within that distance minus the tolerance (same scene commit, mask, special
+        /// points and circles), later snaps skip the search around the cursor (grid, ortho, polar,
+        /// extension, parallel and apparent intersections are still computed). Results are identical
+        /// either way; the zone is used when the cursor's `coherence` option is on, and such a snap
+        /// counts as a cache hit in `pickcube_cursor_stats()`. Snapping a different scene than the
+        /// last call forgets the hover history and the previous winner. Counts in the statistics
+        /// like a pick.
         ///
         /// Threading as `pickcube_cursor_pick()`: reads the scene's last committed snapshot, any
         /// number of cursors at once. Allocates when a mesh is met for the first time (its feature

@@ -401,7 +401,8 @@ pub struct PickcubeCursorStats {
     /// and candidate lists). A call rejected for a NULL or invalid pointer, handle or
     /// description is not counted.
     pub picks: u64,
-    /// Picks answered from the coherence cache without exact recomputation.
+    /// Picks answered from the coherence cache without exact recomputation, and snaps whose
+    /// search around the cursor the snap neutral zone skipped (see `pickcube_cursor_snap()`).
     pub cache_hits: u64,
     /// Exact primitive computations (closest point, overlap, ray-triangle tests).
     pub exact_computations: u64,

@@ -41,6 +41,8 @@ pub struct EdgeCircle {
 #[derive(Clone, Debug, Default)]
 pub struct SnapPoints {
     points: HashMap<ObjectId, ObjectPoints>,
+    /// Bumped by every change (the snap neutral zone depends on the points).
+    revision: u64,
 }
 
 #[derive(Clone, Debug)]
@@ -64,6 +66,7 @@ impl SnapPoints {
                 )));
             }
         }
+        self.revision += 1;
         if points.is_empty() {
             self.points.remove(&object);
             return Ok(());
@@ -88,7 +91,12 @@ impl SnapPoints {
 
     /// Removes every point.
     pub fn clear(&mut self) {
+        self.revision += 1;
         self.points.clear();
+    }
+
+    pub(crate) fn revision(&self) -> u64 {
+        self.revision
     }
 
     /// Objects with special points and their points, in object id order.
@@ -122,6 +130,13 @@ pub struct SnapContext {
     pub(crate) gathered: Gathered,
     pub(crate) candidates: Vec<super::SnapCandidate>,
     pub(crate) ray_found: Vec<super::SnapCandidate>,
+    /// Use the snap neutral zone (the coherence cache for snapping; default on). Results are
+    /// identical either way; see [`SnapContext::neutral_zone_hits`]. [`crate::Cursor`]'s snap
+    /// methods use it only when the cursor's [`crate::CursorOptions::coherence`] is on too.
+    pub coherence: bool,
+    pub(crate) zone: super::zone::ZoneState,
+    /// Bumped when exact circle data changes (the features, and so the neutral zone).
+    feature_revision: u64,
 }
 
 impl std::fmt::Debug for SnapContext {
@@ -154,6 +169,9 @@ impl SnapContext {
             gathered: Gathered::default(),
             candidates: Vec::new(),
             ray_found: Vec::new(),
+            coherence: true,
+            zone: super::zone::ZoneState::default(),
+            feature_revision: 0,
         }
     }
 
@@ -183,7 +201,27 @@ impl SnapContext {
             self.exact_circles.insert(mesh, circles.to_vec());
         }
         self.cache.retain(|k, _| k.1 != mesh);
+        self.feature_revision += 1;
         Ok(())
+    }
+
+    pub(crate) fn feature_revision(&self) -> u64 {
+        self.feature_revision
+    }
+
+    /// Snaps (snap positions, for rays) whose search around the cursor the neutral zone
+    /// skipped: after a snap found nothing from the geometry around the cursor, the distance
+    /// to the nearest entity it could have found is measured, and while the cursor stays
+    /// within that distance minus the tolerance, later snaps skip the search (grid, ortho,
+    /// polar, extension, parallel and apparent intersections are still computed). Results
+    /// are identical to uncached snaps.
+    pub fn neutral_zone_hits(&self) -> u64 {
+        self.zone.hits
+    }
+
+    /// Clearance measurements made for the neutral zone.
+    pub fn neutral_zone_measurements(&self) -> u64 {
+        self.zone.measurements
     }
 
     /// Forgets the hover history and the previous winner (call when a command starts).
@@ -192,9 +230,10 @@ impl SnapContext {
         self.last_winner = None;
     }
 
-    /// Drops the per-mesh caches (they are rebuilt on demand).
+    /// Drops the per-mesh caches and the neutral zone (they are rebuilt on demand).
     pub fn clear_caches(&mut self) {
         self.cache.clear();
+        self.zone.forget();
     }
 
     /// Number of meshes with cached snap features.

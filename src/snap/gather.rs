@@ -173,11 +173,14 @@ fn prune(radius: f64) -> f64 {
 }
 
 /// Accelerated gathering.
+/// With `skip_ball` (the snap neutral zone holds), the search around the cursor (vertices,
+/// segments, triangles, features, special points) is skipped: it would find nothing.
 pub(crate) fn gather(
     snapshot: &Snapshot,
     setup: &Setup,
     ctx: &mut SnapContext,
     counters: &mut TraversalCounters,
+    skip_ball: bool,
     out: &mut Gathered,
 ) {
     out.clear();
@@ -187,7 +190,7 @@ pub(crate) fn gather(
     let (lo_w, hi_w) = (setup.position - r, setup.position + r);
     let tree = &snapshot.tree;
     let mut slots: Vec<u32> = Vec::new();
-    if setup.need_region {
+    if setup.need_region && !skip_ball {
         let mut key = prune(r);
         traverse(
             &tree.tree,
@@ -305,7 +308,9 @@ pub(crate) fn gather(
             gather_view(instance, &object, obj, setup, counters, out);
         }
     }
-    gather_special(snapshot, setup, ctx, false, out);
+    if !skip_ball {
+        gather_special(snapshot, setup, ctx, false, out);
+    }
     out.sort();
 }
 

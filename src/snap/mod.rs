@@ -94,6 +94,20 @@
 //! Candidates are gathered with the scene's trees: the object tree, then each mesh's vertex,
 //! edge and face trees, and a per-mesh tree over snap features (midpoints, face centroids,
 //! circles) built once per mesh and cached in the [`SnapContext`]. Nothing scans every entity.
+//!
+//! # Coherence
+//!
+//! Snapping reuses the cursor's coherence cache in the form of a *neutral zone* kept in the
+//! [`SnapContext`] (as the cursor's neutral zones for picks): when a snap finds no candidate
+//! from the geometry around the cursor, the context measures a lower bound of the distance to
+//! the nearest vertex, edge, face, snap feature (midpoint, face centroid, circle centre or
+//! circle) and special point of the kinds the modes need. While the cursor stays within that
+//! distance minus the gather radius (same snapshot, object mask, special points and circle
+//! data), nothing can come within reach, so later snaps skip the search around the cursor;
+//! grid, ortho, polar, extension and parallel candidates and apparent intersections are still
+//! computed. Results are identical to uncached snaps ([`SnapContext::coherence`] turns it
+//! off); [`SnapContext::neutral_zone_hits`] counts the skipped searches. The brute-force
+//! oracles never use it.
 
 mod candidates;
 mod context;
@@ -101,6 +115,7 @@ mod features;
 mod gather;
 mod ray;
 mod view;
+mod zone;
 
 use std::cmp::Ordering;
 
@@ -954,7 +969,10 @@ fn to_snap(
 /// How the candidates are gathered.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Gathering {
-    Accelerated,
+    /// With the trees; `cache`: with the snap neutral zone.
+    Accelerated {
+        cache: bool,
+    },
     BruteForce,
 }
 
@@ -975,12 +993,26 @@ fn collect(
     let margin = tolerance * desc.hysteresis;
     let setup = candidates::Setup::new(desc, position, tolerance, margin);
     let mut gathered = std::mem::take(&mut ctx.gathered);
+    let cached = matches!(gathering, Gathering::Accelerated { cache: true });
+    let mut skipped = false;
     match gathering {
-        Gathering::Accelerated => gather::gather(snapshot, &setup, ctx, counters, &mut gathered),
+        Gathering::Accelerated { cache } => {
+            if cache {
+                ctx.zone.moved_to(position);
+                skipped = zone::holds(snapshot, &setup, ctx);
+            } else {
+                ctx.zone.forget();
+            }
+            gather::gather(snapshot, &setup, ctx, counters, skipped, &mut gathered)
+        }
         Gathering::BruteForce => gather::gather_brute_force(snapshot, &setup, ctx, &mut gathered),
     }
+    let first = out.len();
     candidates::generate(snapshot, &setup, ctx, &gathered, out, hovered);
     ctx.gathered = gathered;
+    if cached && !skipped && !out[first..].iter().any(zone::from_ball) {
+        zone::measure(snapshot, &setup, ctx, counters);
+    }
 }
 
 /// The shared procedure: gather, generate, rank, update the context state.
@@ -1046,7 +1078,7 @@ fn run_ray(
         camera.check()?;
     }
     out.clear();
-    let brute_force = gathering == Gathering::BruteForce;
+    let brute_force = matches!(gathering, Gathering::BruteForce);
     let primary = ray::primary(snapshot, desc, ray, counters, brute_force)?;
     let primary = match primary {
         Some((p, surface)) => {
@@ -1143,13 +1175,14 @@ pub fn snap(
     counters: &mut crate::bvh::TraversalCounters,
 ) -> Result<Option<Snap>> {
     let mut out = std::mem::take(&mut ctx.candidates);
+    let cache = ctx.coherence;
     let r = run(
         snapshot,
         desc,
         position,
         ctx,
         counters,
-        Gathering::Accelerated,
+        Gathering::Accelerated { cache },
         true,
         &mut out,
     );
@@ -1171,13 +1204,14 @@ pub fn snap_candidates(
     counters: &mut crate::bvh::TraversalCounters,
     out: &mut Vec<SnapCandidate>,
 ) -> Result<Option<Snap>> {
+    let cache = ctx.coherence;
     run(
         snapshot,
         desc,
         position,
         ctx,
         counters,
-        Gathering::Accelerated,
+        Gathering::Accelerated { cache },
         false,
         out,
     )
@@ -1243,13 +1277,14 @@ pub fn snap_ray(
     counters: &mut crate::bvh::TraversalCounters,
 ) -> Result<Option<Snap>> {
     let mut out = std::mem::take(&mut ctx.candidates);
+    let cache = ctx.coherence;
     let r = run_ray(
         snapshot,
         desc,
         ray,
         ctx,
         counters,
-        Gathering::Accelerated,
+        Gathering::Accelerated { cache },
         true,
         &mut out,
     );
@@ -1271,13 +1306,14 @@ pub fn snap_ray_candidates(
     counters: &mut crate::bvh::TraversalCounters,
     out: &mut Vec<SnapCandidate>,
 ) -> Result<Option<Snap>> {
+    let cache = ctx.coherence;
     run_ray(
         snapshot,
         desc,
         ray,
         ctx,
         counters,
-        Gathering::Accelerated,
+        Gathering::Accelerated { cache },
         false,
         out,
     )
@@ -1312,15 +1348,34 @@ pub fn snap_ray_brute_force(
 }
 
 impl Cursor {
-    fn account_snap(&mut self) {
+    /// Runs a snap call with the context's neutral zone on only when the cursor's coherence
+    /// option is on too, and counts it in the statistics (a cache hit when the zone skipped
+    /// the search around the cursor).
+    fn counted_snap<T>(
+        &mut self,
+        ctx: &mut SnapContext,
+        call: impl FnOnce(&mut SnapContext, &mut crate::bvh::TraversalCounters) -> T,
+    ) -> T {
+        let coherence = ctx.coherence;
+        ctx.coherence = coherence && self.options.coherence;
+        let hits = ctx.neutral_zone_hits();
+        let r = call(ctx, &mut self.scratch.counters);
+        ctx.coherence = coherence;
         self.stats.picks += 1;
+        if ctx.neutral_zone_hits() > hits {
+            self.stats.cache_hits += 1;
+        }
         let c = std::mem::take(&mut self.scratch.counters);
         self.stats.exact_computations += c.exact_tests;
         self.stats.nodes_visited += c.nodes_visited;
+        r
     }
 
     /// Snaps around a world-space position. See [`snap()`]. The cursor's pick settings are
-    /// not used (the [`SnapDesc`] carries everything); its statistics count the work.
+    /// not used (the [`SnapDesc`] carries everything); its statistics count the work (a cache
+    /// hit when the snap neutral zone skipped the search around the cursor). The neutral zone
+    /// is used when both [`SnapContext::coherence`] and the cursor's
+    /// [`crate::CursorOptions::coherence`] are on.
     ///
     /// # Errors
     /// As [`snap()`].
@@ -1331,12 +1386,12 @@ impl Cursor {
         desc: &SnapDesc,
         ctx: &mut SnapContext,
     ) -> Result<Option<Snap>> {
-        let r = snap(snapshot, desc, position, ctx, &mut self.scratch.counters);
-        self.account_snap();
-        r
+        self.counted_snap(ctx, |ctx, counters| {
+            snap(snapshot, desc, position, ctx, counters)
+        })
     }
 
-    /// Snaps where a camera ray points. See [`snap_ray()`].
+    /// Snaps where a camera ray points. See [`snap_ray()`] and [`Cursor::snap`].
     ///
     /// # Errors
     /// As [`snap_ray()`].
@@ -1347,12 +1402,13 @@ impl Cursor {
         desc: &SnapDesc,
         ctx: &mut SnapContext,
     ) -> Result<Option<Snap>> {
-        let r = snap_ray(snapshot, desc, ray, ctx, &mut self.scratch.counters);
-        self.account_snap();
-        r
+        self.counted_snap(ctx, |ctx, counters| {
+            snap_ray(snapshot, desc, ray, ctx, counters)
+        })
     }
 
-    /// Every candidate around a position, ranked. See [`snap_candidates()`].
+    /// Every candidate around a position, ranked. See [`snap_candidates()`] and
+    /// [`Cursor::snap`].
     ///
     /// # Errors
     /// As [`snap_candidates()`].
@@ -1364,15 +1420,8 @@ impl Cursor {
         ctx: &mut SnapContext,
         out: &mut Vec<SnapCandidate>,
     ) -> Result<Option<Snap>> {
-        let r = snap_candidates(
-            snapshot,
-            desc,
-            position,
-            ctx,
-            &mut self.scratch.counters,
-            out,
-        );
-        self.account_snap();
-        r
+        self.counted_snap(ctx, |ctx, counters| {
+            snap_candidates(snapshot, desc, position, ctx, counters, out)
+        })
     }
 }

@@ -685,6 +685,41 @@ static void test_camera_apparent_intersection(void) {
     pickcube_scene_release(scene);
 }
 
+/* Snapping reuses the cursor's coherence cache: a path hovering above the square (grid snaps
+ * only) and down to its corner gives identical snaps with coherence on and off; the cursor
+ * with coherence on counts cache hits. */
+static void test_snap_neutral_zone(void) {
+    PickcubeScene *scene = pc_quad_scene(NULL, NULL);
+    PickcubeCursor *on = cursor_with(0.05, 1, 0);
+    PickcubeCursor *off = cursor_with(0.05, 0, 0);
+    PickcubeCursorStats son, soff;
+    PickcubeSnapDesc d = snap_desc(0.05);
+    PickcubeSnap a, b;
+    int i, same = 1;
+    d.has_working_plane = 1;
+    d.plane_origin = pc_vec(0, 0, 0.5);
+    d.grid_spacing[0] = 0.25;
+    d.grid_spacing[1] = 0.25;
+    for (i = 0; i < 200; i++) {
+        double t = i / 199.0;
+        double z = 0.5 * (1 - t * t * t * t);
+        a = snap_at(on, scene, 0.2 + 0.78 * t, 0.3 + 0.68 * t, z, &d);
+        b = snap_at(off, scene, 0.2 + 0.78 * t, 0.3 + 0.68 * t, z, &d);
+        if (memcmp(&a, &b, sizeof a) != 0) same = 0;
+    }
+    CHECK(same);
+    CHECK(a.mode == PICKCUBE_SNAP_ENDPOINT);
+    CHECK_VEC(a.point, 1, 1, 0, EPS);
+    CHECK_OK(pickcube_cursor_stats(on, &son));
+    CHECK_OK(pickcube_cursor_stats(off, &soff));
+    CHECK_EQ_U64(son.picks, 200);
+    CHECK(son.cache_hits > 50);
+    CHECK(soff.cache_hits == 0);
+    pickcube_cursor_release(on);
+    pickcube_cursor_release(off);
+    pickcube_scene_release(scene);
+}
+
 /* Pixel tolerance: with the identity view-projection and a 200 x 200 viewport a pixel is
  * 0.01 world units at any depth. */
 static void test_pixel_tolerance(void) {
@@ -1452,6 +1487,7 @@ int main(void) {
     RUN(test_ray_over_hole);
     RUN(test_constrain);
     RUN(test_camera_apparent_intersection);
+    RUN(test_snap_neutral_zone);
     RUN(test_pixel_tolerance);
     RUN(test_hysteresis);
     RUN(test_candidates);
