@@ -749,6 +749,59 @@ fn apparent_intersection_in_the_camera_view() {
     let (sk, _, _) = sketch_scene();
     let s = snap_at(&sk, &d, DVec3::new(1.52, 0.03, 0.0), &mut ctx).unwrap();
     assert_eq!((s.mode, s.index), (SnapMode::Intersection, 0));
+    // A real intersection beats a nearer apparent one: L1 and L2 meet at (2, 0, 0); L3, one
+    // unit below, appears to cross L1 at (2.03, 0, 0) from above.
+    let pts = [
+        DVec3::new(0.0, 0.0, 0.0),
+        DVec3::new(5.0, 0.0, 0.0),
+        DVec3::new(2.0, -1.0, 0.0),
+        DVec3::new(2.0, 1.6, 0.0),
+        DVec3::new(2.03, -1.0, -1.0),
+        DVec3::new(2.03, 1.0, -1.0),
+    ];
+    let mut scene = Scene::new();
+    let mesh = add_mesh(
+        &mut scene,
+        &pts,
+        &[],
+        Some(&[vec![0, 1], vec![2, 3], vec![4, 5]]),
+    );
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let three = scene.commit();
+    let above = SnapDesc {
+        camera: Some(SnapCamera {
+            view_projection: ortho_gl(-5.0, 5.0, -5.0, 5.0, 0.1, 50.0)
+                * look_at(
+                    DVec3::new(2.0, 0.0, 10.0),
+                    DVec3::new(2.0, 0.0, 0.0),
+                    DVec3::Y,
+                ),
+            viewport: DVec2::new(1000.0, 1000.0),
+        }),
+        ..desc
+    };
+    let mut out = Vec::new();
+    let s = snap_candidates(
+        &three,
+        &above,
+        DVec3::new(2.03, 0.01, 0.0),
+        &mut ctx,
+        &mut Default::default(),
+        &mut out,
+    )
+    .unwrap()
+    .unwrap();
+    assert_eq!(
+        (s.mode, s.index, s.rule),
+        (SnapMode::Intersection, 0, SnapRule::Priority)
+    );
+    assert_close(s.point, DVec3::new(2.0, 0.0, 0.0), 1e-6);
+    let apparent = out
+        .iter()
+        .find(|c| c.mode == SnapMode::Intersection && c.index == 3)
+        .expect("the apparent crossing is a candidate");
+    assert_close(apparent.point, DVec3::new(2.03, 0.0, 0.0), 1e-6);
+    assert!(apparent.distance < s.distance);
 }
 
 #[test]

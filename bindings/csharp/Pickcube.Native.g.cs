@@ -389,7 +389,8 @@ namespace Pickcube.Native
     ///
     /// Ranking (first rule that differs decides; `PickcubeSnap::rule` says which):
     /// 1. a precise snap beats a "near" one (`_NEAR_EDGE`, `_NEAR_FACE`) whatever the order;
-    /// 2. the `priority` order;
+    /// 2. the `priority` order (among `PICKCUBE_SNAP_INTERSECTION` snaps, real ones, `index` 0 and
+    ///    2, before apparent ones, `index` 1 and 3);
     /// 3. the distance from the cursor (from the ray for `pickcube_cursor_snap_ray()`; with
     ///    hysteresis, the previous winner's distance counts `hysteresis * tolerance` less, and it
     ///    stays eligible up to `(1 + hysteresis) * tolerance`);

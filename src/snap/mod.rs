@@ -74,7 +74,8 @@
 //!    whatever the configured order (FreeCAD issue #15017: "Near" is almost always nearest);
 //! 2. the [`SnapPriority`] order (CAD default: endpoint, special, center, midpoint, angle,
 //!    intersection, perpendicular, extension, parallel, ortho, polar, near edge, near face,
-//!    grid);
+//!    grid); among intersections, real ones (in 3D, edge-face) before apparent ones (in the
+//!    working plane, in the camera view);
 //! 3. the distance from the cursor; with hysteresis, the previous winner's distance counts
 //!    `hysteresis × tolerance` less, and it stays eligible up to `(1 + hysteresis) × tolerance`;
 //! 4. ids, the mode-specific index and the coordinates, so the order is total.
@@ -840,7 +841,8 @@ fn hit_key(h: &Option<Hit>) -> (u64, u32, u32) {
 
 /// The ranking of snap candidates: `Less` means `a` wins over `b`, with the rule that decided.
 ///
-/// Near modes lose to precise ones; then priority; then distance (the sticky candidate's
+/// Near modes lose to precise ones; then priority (real intersections before apparent ones);
+/// then distance (the sticky candidate's
 /// distance reduced by the hysteresis margin); then hit ids, edge parameters, index and
 /// coordinates, so the order is total.
 pub fn compare_candidates(
@@ -858,6 +860,12 @@ pub fn compare_candidates(
         .cmp(&policy.priority.rank(b.mode));
     if rank != Ordering::Equal {
         return (rank, SnapRule::Priority);
+    }
+    // Within INTERSECTION, where edges really meet beats where they only appear to.
+    let apparent = |c: &SnapCandidate| c.mode == SnapMode::Intersection && matches!(c.index, 1 | 3);
+    let real = apparent(a).cmp(&apparent(b));
+    if real != Ordering::Equal {
+        return (real, SnapRule::Priority);
     }
     let credit = |c: &SnapCandidate| {
         if c.sticky {

@@ -284,7 +284,10 @@ fn feature_distance(features: &super::features::MeshFeatures, i: usize, p: DVec3
             let q = p - c.centre;
             let h = q.dot(c.normal);
             let radial = (q - c.normal * h).length();
-            d = d.min((h * h + (radial - c.radius) * (radial - c.radius)).sqrt());
+            // The world circle of angle points is fitted to the mapped circle within a
+            // relative 1e-9 of its radius: a margin for that.
+            let on_circle = (h * h + (radial - c.radius) * (radial - c.radius)).sqrt();
+            d = d.min((on_circle - 1e-8 * c.radius).max(0.0));
         }
     }
     d
