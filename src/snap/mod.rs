@@ -763,7 +763,8 @@ pub struct SnapCandidate {
     /// Distance from the cursor to `point`, world units (ray snaps: from the sight segment).
     pub distance: f64,
     /// Up to two entities involved (first, second). Their `point` is the entity's point
-    /// nearest to the snapped point; `distance` is from the cursor to that point.
+    /// nearest to the snapped point; `distance` is from the cursor to that point (ray snaps:
+    /// from the snap position on the ray that found the candidate).
     pub hits: [Option<Hit>; 2],
     /// Mode-specific index; see [`SnapMode`] (otherwise [`crate::NO_INDEX`]).
     pub index: u32,
