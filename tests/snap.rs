@@ -657,6 +657,154 @@ fn apparent_intersection_in_the_working_plane() {
 }
 
 #[test]
+fn apparent_intersection_in_the_camera_view() {
+    // Line A in z = 0 along x, line B one unit above along y. Seen from the eye (2, -3, 8),
+    // B's point (2, 4, 1) hides A's point (2, 5, 0): their screen projections cross there.
+    let pts = [
+        DVec3::new(0.0, 5.0, 0.0),
+        DVec3::new(5.0, 5.0, 0.0),
+        DVec3::new(2.0, 3.0, 1.0),
+        DVec3::new(2.0, 6.0, 1.0),
+    ];
+    let mut scene = Scene::new();
+    let mesh = add_mesh(&mut scene, &pts, &[], Some(&[vec![0, 1], vec![2, 3]]));
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let snapshot = scene.commit();
+    let eye = DVec3::new(2.0, -3.0, 8.0);
+    let camera = SnapCamera {
+        view_projection: perspective_gl(0.8, 1.0, 0.1, 100.0)
+            * look_at(eye, DVec3::new(2.0, 5.0, 0.0), DVec3::Z),
+        viewport: DVec2::new(1000.0, 1000.0),
+    };
+    let desc = SnapDesc {
+        camera: Some(camera),
+        ..world_desc(SnapModes::ALL, 0.1)
+    };
+    let mut ctx = SnapContext::new();
+    // Hovering B near the crossing: the point on B, the edge nearer the eye.
+    let p = DVec3::new(2.0, 4.03, 1.02);
+    let s = snap_at(&snapshot, &desc, p, &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Intersection, 3));
+    assert_close(s.point, DVec3::new(2.0, 4.0, 1.0), 1e-9);
+    let (near, far) = (s.hits[0].unwrap(), s.hits[1].unwrap());
+    assert_eq!((near.element, far.element), (1, 0));
+    assert_close(near.point, DVec3::new(2.0, 4.0, 1.0), 1e-9);
+    assert_close(far.point, DVec3::new(2.0, 5.0, 0.0), 1e-9);
+    assert!((near.edge_parameter - 1.0 / 3.0).abs() < 1e-9);
+    let mut out = Vec::new();
+    let b = snap_brute_force(&snapshot, &desc, p, &mut ctx, false, &mut out).unwrap();
+    assert_eq!(Some(s), b);
+    // A pixel tolerance gives the same.
+    let pixels = SnapDesc {
+        tolerance: 8.0,
+        tolerance_unit: ToleranceUnit::Pixels,
+        ..desc
+    };
+    let s = snap_at(&snapshot, &pixels, p, &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Intersection, 3));
+    // Hovering A at the hidden point: the apparent point lies on B, 1.4 away, out of reach.
+    let s = snap_at(&snapshot, &desc, DVec3::new(2.03, 5.0, 0.0), &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::NearEdge);
+    assert_eq!(s.hits[0].unwrap().element, 0);
+    // A ray from the eye at the crossing: the apparent intersection, on the ray.
+    let ray = Ray::new(eye, DVec3::new(2.0, 4.01, 1.0) - eye);
+    let s = cursor()
+        .snap_ray(&snapshot, &ray, &pixels, &mut ctx)
+        .unwrap()
+        .unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Intersection, 3));
+    assert_close(s.point, DVec3::new(2.0, 4.0, 1.0), 1e-9);
+    // Without the camera, or with apparent intersections off: only the edge.
+    for d in [
+        SnapDesc {
+            camera: None,
+            ..desc
+        },
+        SnapDesc {
+            apparent_intersections: false,
+            ..desc
+        },
+    ] {
+        let s = snap_at(&snapshot, &d, p, &mut ctx).unwrap();
+        assert_eq!(s.mode, SnapMode::NearEdge);
+    }
+    // Seen from straight above the lines' projections cross at (2, 5): B's point (2, 5, 1).
+    let top = SnapCamera {
+        view_projection: ortho_gl(-5.0, 5.0, -5.0, 5.0, 0.1, 50.0)
+            * look_at(
+                DVec3::new(2.0, 5.0, 10.0),
+                DVec3::new(2.0, 5.0, 0.0),
+                DVec3::Y,
+            ),
+        viewport: DVec2::new(1000.0, 1000.0),
+    };
+    let d = SnapDesc {
+        camera: Some(top),
+        ..desc
+    };
+    let s = snap_at(&snapshot, &d, DVec3::new(2.02, 5.03, 1.0), &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Intersection, 3));
+    assert_close(s.point, DVec3::new(2.0, 5.0, 1.0), 1e-9);
+    // Edges that meet in 3D are a 3D intersection (index 0), not an apparent one.
+    let (sk, _, _) = sketch_scene();
+    let s = snap_at(&sk, &d, DVec3::new(1.52, 0.03, 0.0), &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Intersection, 0));
+    // A real intersection beats a nearer apparent one: L1 and L2 meet at (2, 0, 0); L3, one
+    // unit below, appears to cross L1 at (2.03, 0, 0) from above.
+    let pts = [
+        DVec3::new(0.0, 0.0, 0.0),
+        DVec3::new(5.0, 0.0, 0.0),
+        DVec3::new(2.0, -1.0, 0.0),
+        DVec3::new(2.0, 1.6, 0.0),
+        DVec3::new(2.03, -1.0, -1.0),
+        DVec3::new(2.03, 1.0, -1.0),
+    ];
+    let mut scene = Scene::new();
+    let mesh = add_mesh(
+        &mut scene,
+        &pts,
+        &[],
+        Some(&[vec![0, 1], vec![2, 3], vec![4, 5]]),
+    );
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let three = scene.commit();
+    let above = SnapDesc {
+        camera: Some(SnapCamera {
+            view_projection: ortho_gl(-5.0, 5.0, -5.0, 5.0, 0.1, 50.0)
+                * look_at(
+                    DVec3::new(2.0, 0.0, 10.0),
+                    DVec3::new(2.0, 0.0, 0.0),
+                    DVec3::Y,
+                ),
+            viewport: DVec2::new(1000.0, 1000.0),
+        }),
+        ..desc
+    };
+    let mut out = Vec::new();
+    let s = snap_candidates(
+        &three,
+        &above,
+        DVec3::new(2.03, 0.01, 0.0),
+        &mut ctx,
+        &mut Default::default(),
+        &mut out,
+    )
+    .unwrap()
+    .unwrap();
+    assert_eq!(
+        (s.mode, s.index, s.rule),
+        (SnapMode::Intersection, 0, SnapRule::Priority)
+    );
+    assert_close(s.point, DVec3::new(2.0, 0.0, 0.0), 1e-6);
+    let apparent = out
+        .iter()
+        .find(|c| c.mode == SnapMode::Intersection && c.index == 3)
+        .expect("the apparent crossing is a candidate");
+    assert_close(apparent.point, DVec3::new(2.03, 0.0, 0.0), 1e-6);
+    assert!(apparent.distance < s.distance);
+}
+
+#[test]
 fn parallel_ortho_polar_grid_and_special_points() {
     let (snapshot, object, _) = sketch_scene();
     let mut ctx = SnapContext::new();
@@ -703,6 +851,82 @@ fn parallel_ortho_polar_grid_and_special_points() {
     assert_eq!((s.mode, s.index), (SnapMode::Special, 0));
     assert_eq!(s.hits[0].unwrap().object, object);
     assert_eq!(s.hits[0].unwrap().user_data, 3);
+}
+
+#[test]
+fn ortho_and_polar_constrain_the_winner() {
+    let (snapshot, _, _) = sketch_scene();
+    let mut ctx = SnapContext::new();
+    // The zigzag's end (4, 2, 0) is an endpoint; the reference is off both its axes.
+    let reference = DVec3::new(2.0, 0.1, 0.0);
+    let cursor_at = DVec3::new(4.03, 2.02, 0.0);
+    let both = SnapDesc {
+        reference: Some(reference),
+        constrain: true,
+        ..world_desc(
+            modes(&[SnapMode::Endpoint, SnapMode::Ortho, SnapMode::Polar]),
+            0.1,
+        )
+    };
+    // The 45° polar line is 0.07 from the end, the x axis line 1.9: polar wins.
+    let s = snap_at(&snapshot, &both, cursor_at, &mut ctx).unwrap();
+    assert_eq!(s.mode, SnapMode::Endpoint);
+    let c = s.constraint.expect("constrained");
+    assert_eq!((c.mode, c.index), (SnapMode::Polar, 1));
+    assert_close(c.unconstrained, DVec3::new(4.0, 2.0, 0.0), 1e-12);
+    assert_close(c.from, reference, 0.0);
+    assert_close(s.point, DVec3::new(3.95, 2.05, 0.0), 1e-12);
+    assert!((s.distance - s.point.distance(cursor_at)).abs() < 1e-15);
+    assert_eq!(s.hits[0].unwrap().kind, EntityKind::Vertex);
+    // Ortho only: the x axis line through the reference, 1.9 from the end (the projection
+    // lies far outside the tolerance: constraints are not gated by it).
+    let ortho = SnapDesc {
+        modes: modes(&[SnapMode::Endpoint, SnapMode::Ortho]),
+        ..both
+    };
+    let s = snap_at(&snapshot, &ortho, cursor_at, &mut ctx).unwrap();
+    let c = s.constraint.expect("constrained");
+    assert_eq!(
+        (s.mode, c.mode, c.index),
+        (SnapMode::Endpoint, SnapMode::Ortho, 0)
+    );
+    assert_close(s.point, DVec3::new(4.0, 0.1, 0.0), 1e-12);
+    // In a working plane the axes are the plane's: u = (1, 1, 0) / √2 through the reference
+    // is 0.07 from the end.
+    let plane = SnapDesc {
+        working_plane: Some(WorkingPlane {
+            u_axis: DVec3::new(1.0, 1.0, 0.0),
+            ..WorkingPlane::xy(0.0)
+        }),
+        ..ortho
+    };
+    let s = snap_at(&snapshot, &plane, cursor_at, &mut ctx).unwrap();
+    let c = s.constraint.expect("constrained");
+    assert_eq!((c.mode, c.index), (SnapMode::Ortho, 0));
+    assert_close(s.point, DVec3::new(3.95, 2.05, 0.0), 1e-12);
+    // Off (the default), or without a reference: the end itself.
+    let off = SnapDesc {
+        constrain: false,
+        ..both
+    };
+    let s = snap_at(&snapshot, &off, cursor_at, &mut ctx).unwrap();
+    assert_eq!(s.constraint, None);
+    assert_close(s.point, DVec3::new(4.0, 2.0, 0.0), 0.0);
+    assert!(!SnapDesc::default().constrain);
+    let no_reference = SnapDesc {
+        reference: None,
+        ..both
+    };
+    let s = snap_at(&snapshot, &no_reference, cursor_at, &mut ctx).unwrap();
+    assert_eq!((s.mode, s.constraint), (SnapMode::Endpoint, None));
+    // Nothing else near: the cursor's own ortho candidate wins and stays as it is.
+    let s = snap_at(&snapshot, &ortho, DVec3::new(6.0, 0.13, 0.0), &mut ctx).unwrap();
+    assert_eq!((s.mode, s.index, s.constraint), (SnapMode::Ortho, 0, None));
+    assert_close(s.point, DVec3::new(6.0, 0.1, 0.0), 1e-12);
+    // The oracle constrains the same way.
+    let mut out = Vec::new();
+    let b = snap_brute_force(&snapshot, &both, cursor_at, &mut ctx, false, &mut out).unwrap();
+    assert_eq!(b.unwrap().constraint.unwrap().index, 1);
 }
 
 #[test]
@@ -819,8 +1043,164 @@ fn snap_ray_places_the_cursor_on_the_surface_then_snaps() {
         )
         .unwrap()
         .unwrap();
+    // The ray passes 0.15 from the hole's bottom centre (5, 5, 0) in front of the plane.
+    assert_eq!(s.mode, SnapMode::Center);
+    assert_close(s.point, DVec3::new(5.0, 5.0, 0.0), 1e-5);
+    assert_close(s.cursor, DVec3::new(5.0, 5.0, -1.0), 1e-9);
+    // Without centres: the grid node where the ray crosses the plane.
+    let grid_only = SnapDesc {
+        modes: modes(&[SnapMode::Grid, SnapMode::NearFace]),
+        ..wp
+    };
+    let s = c
+        .snap_ray(
+            &snapshot,
+            &Ray::new(DVec3::new(5.0, 0.0, 30.0), DVec3::new(0.0, 5.0, -31.0)),
+            &grid_only,
+            &mut ctx,
+        )
+        .unwrap()
+        .unwrap();
     assert_eq!(s.mode, SnapMode::Grid);
     assert_close(s.point, DVec3::new(5.0, 5.0, -1.0), 1e-9);
+}
+
+/// The plate with a hole (object 1) over a floor square at z = -1 (object 2).
+fn plate_over_floor() -> Arc<Snapshot> {
+    let (pts, tris) = plate_with_hole(16);
+    let mut scene = Scene::new();
+    let plate = add_mesh(&mut scene, &pts, &tris, None);
+    let floor_pts = [
+        DVec3::new(-5.0, -5.0, -1.0),
+        DVec3::new(15.0, -5.0, -1.0),
+        DVec3::new(15.0, 15.0, -1.0),
+        DVec3::new(-5.0, 15.0, -1.0),
+    ];
+    let floor = add_mesh(&mut scene, &floor_pts, &[0, 1, 2, 0, 2, 3], None);
+    scene.add_object(plate, DAffine3::IDENTITY, 1).unwrap();
+    scene.add_object(floor, DAffine3::IDENTITY, 2).unwrap();
+    scene.commit()
+}
+
+/// A ray from 20 units back through `through` along `dir`, and a perspective camera on it.
+fn camera_ray(through: DVec3, dir: DVec3) -> (Ray, SnapCamera) {
+    let dir = dir.normalize();
+    let eye = through - dir * 20.0;
+    let up = if dir.z.abs() > 0.9 {
+        DVec3::Y
+    } else {
+        DVec3::Z
+    };
+    let camera = SnapCamera {
+        view_projection: perspective_gl(0.8, 1.0, 0.1, 200.0) * look_at(eye, through, up),
+        viewport: DVec2::new(1000.0, 1000.0),
+    };
+    (Ray::new(eye, dir), camera)
+}
+
+#[test]
+fn ray_over_a_hole_seen_obliquely_snaps_to_its_centre_and_rim() {
+    let snapshot = plate_over_floor();
+    let pixels = |camera: SnapCamera, modes: SnapModes| SnapDesc {
+        modes,
+        tolerance: 8.0,
+        tolerance_unit: ToleranceUnit::Pixels,
+        camera: Some(camera),
+        ..SnapDesc::default()
+    };
+    // Through the hole's top centre at about 37° below the horizontal: the ray meets the hole
+    // wall at (7, 5, 0.5), 2.5 units behind the centre, but the centre is under the mouse.
+    let (ray, camera) = camera_ray(DVec3::new(5.0, 5.0, 2.0), DVec3::new(1.0, 0.0, -0.75));
+    let desc = pixels(camera, SnapModes::ALL);
+    let mut ctx = SnapContext::new();
+    let mut c = cursor();
+    let s = c
+        .snap_ray(&snapshot, &ray, &desc, &mut ctx)
+        .unwrap()
+        .unwrap();
+    assert_eq!(s.mode, SnapMode::Center);
+    assert_close(s.point, DVec3::new(5.0, 5.0, 2.0), 1e-5);
+    assert!(s.distance < 1e-5, "{}", s.distance);
+    // The cursor is still where the ray meets the wall; a point snap there sees only the wall.
+    assert_close(s.cursor, DVec3::new(7.0, 5.0, 0.5), 1e-9);
+    let there = c
+        .snap(&snapshot, s.cursor, &desc, &mut ctx)
+        .unwrap()
+        .unwrap();
+    assert_eq!(there.mode, SnapMode::NearFace);
+
+    // At 45° past the rim point (7, 5, 2) through the hole onto the floor, CENTER off: the
+    // rim's 0° point, 0.035 from the ray, 4.3 units in front of the floor point the ray meets
+    // (the rim is one closed edge: no vertex there).
+    let (ray, camera) = camera_ray(DVec3::new(6.95, 5.0, 2.0), DVec3::new(-1.0, 0.0, -1.0));
+    let no_center =
+        SnapModes::from_bits(SnapModes::ALL.bits() & !(SnapMode::Center as u32)).unwrap();
+    let desc = pixels(camera, no_center);
+    let s = c
+        .snap_ray(&snapshot, &ray, &desc, &mut ctx)
+        .unwrap()
+        .unwrap();
+    assert_eq!((s.mode, s.index), (SnapMode::Angle, 0));
+    assert_close(s.point, DVec3::new(7.0, 5.0, 2.0), 1e-5);
+    assert!(
+        (s.distance - 0.05 / 2f64.sqrt()).abs() < 1e-5,
+        "{}",
+        s.distance
+    );
+    assert_close(s.cursor, DVec3::new(3.95, 5.0, -1.0), 1e-9);
+    assert_eq!(s.hits[0].unwrap().user_data, 1);
+    let there = c
+        .snap(&snapshot, s.cursor, &desc, &mut ctx)
+        .unwrap()
+        .unwrap();
+    assert_eq!(there.mode, SnapMode::NearFace);
+    assert_eq!(there.hits[0].unwrap().user_data, 2);
+    // A rim vertex: the hole's outer corner ring has vertices; aim past the plate's corner
+    // (10, 10, 2) at the floor: ENDPOINT.
+    let (corner_ray, corner_camera) =
+        camera_ray(DVec3::new(10.03, 10.02, 2.0), DVec3::new(-0.3, -0.2, -1.0));
+    let s = c
+        .snap_ray(
+            &snapshot,
+            &corner_ray,
+            &pixels(corner_camera, no_center),
+            &mut ctx,
+        )
+        .unwrap()
+        .unwrap();
+    assert_eq!(s.mode, SnapMode::Endpoint);
+    assert_close(s.point, DVec3::new(10.0, 10.0, 2.0), 1e-9);
+    // Only near modes: the nearest rim point, on the ray.
+    let desc = pixels(camera, modes(&[SnapMode::NearEdge, SnapMode::NearFace]));
+    let mut out = Vec::new();
+    let s = pickcube::snap::snap_ray_candidates(
+        &snapshot,
+        &desc,
+        &ray,
+        &mut ctx,
+        &mut Default::default(),
+        &mut out,
+    )
+    .unwrap()
+    .unwrap();
+    assert_eq!(s.mode, SnapMode::NearEdge);
+    assert!(
+        s.distance < 0.036,
+        "the ray passes by the rim: {}",
+        s.distance
+    );
+    let r = (s.point.truncate() - DVec2::new(5.0, 5.0)).length();
+    assert!(r > 1.98 && r < 2.0 + 1e-9, "{r}");
+    assert!((s.point.z - 2.0).abs() < 1e-12);
+    // The floor below is a candidate too, but near never beats ... near: the rim is nearer.
+    assert!(out.iter().any(|c| c.mode == SnapMode::NearFace));
+    // The oracle agrees.
+    let mut slow = Vec::new();
+    let b =
+        pickcube::snap::snap_ray_brute_force(&snapshot, &desc, &ray, &mut ctx, false, &mut slow)
+            .unwrap();
+    assert_eq!(Some(s), b);
+    assert!(same_candidates(&out, &slow));
 }
 
 #[test]
@@ -1075,11 +1455,33 @@ fn desc_strategy() -> impl Strategy<Value = SnapDesc> {
         any::<bool>(),
         prop_oneof![Just(0.0f64), 0.1f64..0.5],
         any::<bool>(),
+        any::<bool>(),
+        0u8..4,
     )
         .prop_map(
-            |(bits, tol, reference, plane, hysteresis, near_first)| SnapDesc {
+            |(bits, tol, reference, plane, hysteresis, near_first, constrain, camera)| SnapDesc {
                 modes: SnapModes::from_bits(bits | 1).unwrap(),
-                tolerance: tol,
+                // Camera 0: none; 1: perspective, world tolerance; 2: perspective, pixels
+                // (about the same size at the scene); 3: orthographic, world tolerance.
+                tolerance: if camera == 2 { tol * 100.0 } else { tol },
+                tolerance_unit: if camera == 2 {
+                    ToleranceUnit::Pixels
+                } else {
+                    ToleranceUnit::World
+                },
+                camera: match camera {
+                    0 => None,
+                    3 => Some(SnapCamera {
+                        view_projection: ortho_gl(-6.0, 6.0, -6.0, 6.0, 0.1, 50.0)
+                            * look_at(DVec3::new(4.0, -9.0, 7.0), DVec3::ZERO, DVec3::Z),
+                        viewport: DVec2::new(1000.0, 800.0),
+                    }),
+                    _ => Some(SnapCamera {
+                        view_projection: perspective_gl(0.8, 1.25, 0.1, 100.0)
+                            * look_at(DVec3::new(3.0, -9.0, 7.0), DVec3::ZERO, DVec3::Z),
+                        viewport: DVec2::new(1000.0, 800.0),
+                    }),
+                },
                 reference,
                 working_plane: plane.then(|| WorkingPlane {
                     origin: DVec3::new(0.1, -0.2, 0.25),
@@ -1094,6 +1496,7 @@ fn desc_strategy() -> impl Strategy<Value = SnapDesc> {
                 } else {
                     SnapPriority::default()
                 },
+                constrain,
                 ..SnapDesc::default()
             },
         )
@@ -1158,6 +1561,66 @@ proptest! {
     }
 
     #[test]
+    fn accelerated_ray_snap_equals_brute_force(
+        scene_desc in scene_strategy(),
+        desc in desc_strategy(),
+        rays in prop::collection::vec(
+            (near_grid_point(), (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0)),
+            1..5,
+        ),
+        special in prop::collection::vec(point_strategy(), 0..4),
+    ) {
+        let Some((scene, objects)) = build(&scene_desc) else {
+            return Ok(());
+        };
+        let mut scene = scene;
+        let snapshot = scene.commit();
+        let mut fast_ctx = SnapContext::new();
+        let mut slow_ctx = SnapContext::new();
+        fast_ctx.special_points.set(objects[0], &special).unwrap();
+        slow_ctx.special_points.set(objects[0], &special).unwrap();
+        let (mut fast, mut slow) = (Vec::new(), Vec::new());
+        let mut counters = Default::default();
+        for (through, (x, y, z)) in rays {
+            let dir = DVec3::new(x, y, z);
+            if dir.length() < 0.1 {
+                continue;
+            }
+            // From outside the scene through a point near the geometry.
+            let ray = Ray::new(through - dir.normalize() * 8.0, dir);
+            let a = pickcube::snap::snap_ray_candidates(&snapshot, &desc, &ray, &mut fast_ctx, &mut counters, &mut fast);
+            let b = pickcube::snap::snap_ray_brute_force(&snapshot, &desc, &ray, &mut slow_ctx, false, &mut slow);
+            let (a, b) = match (a, b) {
+                (Ok(a), Ok(b)) => (a, b),
+                (Err(x), Err(y)) => {
+                    // A primary position behind the camera (pixel tolerance): both fail alike.
+                    prop_assert_eq!(x.kind(), y.kind());
+                    continue;
+                }
+                (a, b) => {
+                    prop_assert!(false, "ray {ray:?}: {a:?} vs {b:?}");
+                    unreachable!()
+                }
+            };
+            prop_assert!(same_candidates(&fast, &slow), "ray {ray:?}:\nfast {fast:#?}\nslow {slow:#?}");
+            prop_assert_eq!(a, b);
+            for c in &fast {
+                if desc.tolerance_unit == ToleranceUnit::World {
+                    prop_assert!(c.distance <= desc.tolerance * (1.0 + desc.hysteresis));
+                }
+                prop_assert!(desc.modes.contains(c.mode));
+            }
+            let a = pickcube::snap::snap_ray(&snapshot, &desc, &ray, &mut fast_ctx, &mut counters).unwrap();
+            let b = pickcube::snap::snap_ray_brute_force(&snapshot, &desc, &ray, &mut slow_ctx, true, &mut slow).unwrap();
+            prop_assert_eq!(a, b);
+            prop_assert_eq!(
+                fast_ctx.hover_history().collect::<Vec<_>>(),
+                slow_ctx.hover_history().collect::<Vec<_>>()
+            );
+        }
+    }
+
+    #[test]
     fn every_candidate_is_within_the_tolerance_and_ranked(
         scene_desc in scene_strategy(),
         desc in desc_strategy(),
@@ -1171,8 +1634,61 @@ proptest! {
         let mut out = Vec::new();
         let s = snap_candidates(&snapshot, &desc, p, &mut ctx, &mut Default::default(), &mut out).unwrap();
         prop_assert_eq!(s.is_some(), !out.is_empty());
+        if let Some(s) = s {
+            // Constrained: the winner's point projected onto an enabled line through the
+            // reference, and no enabled line is nearer to the winner's point.
+            match s.constraint {
+                Some(c) => {
+                    let r = desc.reference.unwrap();
+                    prop_assert!(desc.constrain && desc.modes.contains(c.mode));
+                    prop_assert_eq!(c.unconstrained, out[0].point);
+                    let (u, v, n) = match desc.working_plane {
+                        Some(wp) => {
+                            let n = wp.normal.normalize();
+                            let u = (wp.u_axis - n * wp.u_axis.dot(n)).normalize();
+                            (u, n.cross(u), n)
+                        }
+                        None => (DVec3::X, DVec3::Y, DVec3::Z),
+                    };
+                    let dir = match c.mode {
+                        SnapMode::Ortho => [u, v, n][c.index as usize],
+                        _ => {
+                            let a = (c.index as f64 * desc.polar_step_degrees).to_radians();
+                            u * a.cos() + v * a.sin()
+                        }
+                    };
+                    let rel = c.unconstrained - r;
+                    prop_assert!((s.point - (r + dir * rel.dot(dir))).length() <= 1e-9 * (1.0 + rel.length()));
+                    prop_assert!(((s.point - r).cross(dir)).length() <= 1e-9 * (1.0 + rel.length()));
+                    let off = (rel - dir * rel.dot(dir)).length();
+                    let mut lines = Vec::new();
+                    if desc.modes.contains(SnapMode::Ortho) {
+                        lines.extend([u, v, n]);
+                    }
+                    if desc.modes.contains(SnapMode::Polar) {
+                        let count = (360.0 / desc.polar_step_degrees).ceil() as u32;
+                        for k in 0..count {
+                            let a = (k as f64 * desc.polar_step_degrees).to_radians();
+                            lines.push(u * a.cos() + v * a.sin());
+                        }
+                    }
+                    for d in lines {
+                        prop_assert!((rel - d * rel.dot(d)).length() >= off - 1e-9 * (1.0 + rel.length()));
+                    }
+                }
+                None => {
+                    prop_assert_eq!(s.point, out[0].point);
+                    let constrainable = desc.constrain
+                        && desc.reference.is_some_and(|r| r != s.point)
+                        && (desc.modes.contains(SnapMode::Ortho) || desc.modes.contains(SnapMode::Polar))
+                        && !matches!(s.mode, SnapMode::Ortho | SnapMode::Polar);
+                    prop_assert!(!constrainable, "{s:?} should be constrained");
+                }
+            }
+        }
+        let tolerance = desc.world_tolerance(p).unwrap_or(f64::INFINITY);
         for c in &out {
-            prop_assert!(c.distance <= desc.tolerance);
+            prop_assert!(c.distance <= tolerance);
             prop_assert!((c.point.distance(p) - c.distance).abs() <= 1e-9 * (1.0 + p.length()));
             prop_assert!(desc.modes.contains(c.mode));
         }
@@ -1181,6 +1697,219 @@ proptest! {
             if first.mode.is_near() {
                 prop_assert!(out.iter().all(|c| c.mode.is_near()));
             }
+        }
+    }
+}
+
+/// Snaps along a path with a cached and an uncached context: identical candidate lists and
+/// results. Returns the cached context's neutral-zone hits.
+fn cached_equals_uncached(snapshot: &Snapshot, desc: &SnapDesc, path: &[DVec3]) -> u64 {
+    let mut cached = SnapContext::new();
+    let mut uncached = SnapContext::new();
+    uncached.coherence = false;
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    let mut counters = Default::default();
+    for &p in path {
+        let x = snap_candidates(snapshot, desc, p, &mut cached, &mut counters, &mut a).unwrap();
+        let y = snap_candidates(snapshot, desc, p, &mut uncached, &mut counters, &mut b).unwrap();
+        assert!(
+            same_candidates(&a, &b),
+            "at {p}:\ncached {a:#?}\nuncached {b:#?}"
+        );
+        assert_eq!(x, y, "at {p}");
+        let x = pickcube::snap::snap(snapshot, desc, p, &mut cached, &mut counters).unwrap();
+        let y = pickcube::snap::snap(snapshot, desc, p, &mut uncached, &mut counters).unwrap();
+        assert_eq!(x, y, "at {p}");
+    }
+    assert_eq!(uncached.neutral_zone_hits(), 0);
+    cached.neutral_zone_hits()
+}
+
+#[test]
+fn snapping_reuses_the_neutral_zone_and_equals_uncached_snaps() {
+    let (pts, tris) = plate_with_hole(16);
+    let (sp, sl) = sketch();
+    let mut scene = Scene::new();
+    let plate = add_mesh(&mut scene, &pts, &tris, None);
+    let sketch_mesh = add_mesh(&mut scene, &sp, &[], Some(&sl));
+    let plate_object = scene.add_object(plate, DAffine3::IDENTITY, 1).unwrap();
+    scene
+        .add_object(
+            sketch_mesh,
+            DAffine3::from_translation(DVec3::new(0.0, 12.0, 2.0)),
+            2,
+        )
+        .unwrap();
+    let snapshot = scene.commit();
+    // Hover high above the plate, descend onto the top face, cross the hole and the corner,
+    // and rise again; grid, ortho and polar snaps stay on throughout.
+    let mut path = Vec::new();
+    for i in 0..400 {
+        let t = i as f64 / 399.0;
+        let z = 2.0 + 6.0 * (2.0 * t - 1.0).abs().powi(3);
+        path.push(DVec3::new(
+            1.0 + 9.5 * t,
+            1.0 + 4.0 * t + 2.0 * (7.0 * t).sin(),
+            z,
+        ));
+    }
+    let desc = SnapDesc {
+        reference: Some(DVec3::new(3.0, 3.0, 2.0)),
+        working_plane: Some(WorkingPlane {
+            origin: DVec3::new(0.0, 0.0, 2.0),
+            ..WorkingPlane::xy(0.5)
+        }),
+        ..world_desc(SnapModes::ALL, 0.1)
+    };
+    let hits = cached_equals_uncached(&snapshot, &desc, &path);
+    assert!(hits > 100, "the zone answered only {hits} of 800 snaps");
+    // Pixel tolerance with a camera, special points and hysteresis.
+    let camera = SnapCamera {
+        view_projection: perspective_gl(0.8, 1.0, 0.1, 200.0)
+            * look_at(
+                DVec3::new(5.0, -20.0, 30.0),
+                DVec3::new(5.0, 5.0, 0.0),
+                DVec3::Z,
+            ),
+        viewport: DVec2::new(1000.0, 1000.0),
+    };
+    let pixels = SnapDesc {
+        tolerance: 6.0,
+        tolerance_unit: ToleranceUnit::Pixels,
+        camera: Some(camera),
+        hysteresis: 0.3,
+        ..desc
+    };
+    assert!(cached_equals_uncached(&snapshot, &pixels, &path) > 100);
+
+    // Through a cursor: the cache hits show in the statistics; a cursor with coherence off
+    // gives the same snaps without them.
+    let mut on = cursor();
+    let mut off = Cursor::with_options(
+        PickRequest::default(),
+        pickcube::CursorOptions {
+            coherence: false,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let (mut c_on, mut c_off) = (SnapContext::new(), SnapContext::new());
+    c_on.special_points
+        .set(plate_object, &[DVec3::new(9.0, 3.0, 5.0)])
+        .unwrap();
+    c_off
+        .special_points
+        .set(plate_object, &[DVec3::new(9.0, 3.0, 5.0)])
+        .unwrap();
+    for (i, &p) in path.iter().enumerate() {
+        if i == 200 {
+            // Changing the special points drops the zone.
+            for c in [&mut c_on, &mut c_off] {
+                c.special_points
+                    .set(plate_object, &[DVec3::new(6.0, 3.5, 4.0)])
+                    .unwrap();
+            }
+        }
+        let a = on.snap(&snapshot, p, &desc, &mut c_on).unwrap();
+        let b = off.snap(&snapshot, p, &desc, &mut c_off).unwrap();
+        assert_eq!(a, b, "at {p}");
+    }
+    assert!(on.stats().cache_hits > 100, "{:?}", on.stats());
+    assert_eq!(off.stats().cache_hits, 0);
+    assert_eq!(c_off.neutral_zone_hits(), 0);
+    assert!(c_on.neutral_zone_measurements() > 0);
+
+    // A hand moving about a room (inside a 20-unit box, away from the walls, then up to a
+    // corner): the zone skips the room's trees, so the cached cursor visits fewer nodes.
+    let s = 10.0;
+    let corners: Vec<DVec3> = (0..8)
+        .map(|k| {
+            DVec3::new(
+                if k & 1 == 0 { -s } else { s },
+                if k & 2 == 0 { -s } else { s },
+                if k & 4 == 0 { -s } else { s },
+            )
+        })
+        .collect();
+    let room_tris = [
+        0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6,
+        1, 3, 5, 3, 7, 5,
+    ];
+    let mut room_scene = Scene::new();
+    let room = add_mesh(&mut room_scene, &corners, &room_tris, None);
+    room_scene.add_object(room, DAffine3::IDENTITY, 0).unwrap();
+    let room_snapshot = room_scene.commit();
+    let hand: Vec<DVec3> = (0..300)
+        .map(|i| {
+            let t = i as f64 / 299.0;
+            let wander = DVec3::new(3.0 * (5.0 * t).sin(), 2.0 * (3.0 * t).cos(), -1.0 + 2.0 * t);
+            wander.lerp(DVec3::splat(9.95), t.powi(8))
+        })
+        .collect();
+    let room_desc = world_desc(SnapModes::ALL, 0.1);
+    assert!(cached_equals_uncached(&room_snapshot, &room_desc, &hand) > 250);
+    let (mut on, mut off) = (
+        cursor(),
+        Cursor::with_options(
+            PickRequest::default(),
+            pickcube::CursorOptions {
+                coherence: false,
+                ..Default::default()
+            },
+        )
+        .unwrap(),
+    );
+    let (mut c_on, mut c_off) = (SnapContext::new(), SnapContext::new());
+    let mut last = None;
+    for &p in &hand {
+        let a = on.snap(&room_snapshot, p, &room_desc, &mut c_on).unwrap();
+        let b = off.snap(&room_snapshot, p, &room_desc, &mut c_off).unwrap();
+        assert_eq!(a, b);
+        last = a;
+    }
+    assert_eq!(last.unwrap().mode, SnapMode::Endpoint);
+    assert!(
+        on.stats().nodes_visited * 2 < off.stats().nodes_visited,
+        "{:?} vs {:?}",
+        on.stats(),
+        off.stats()
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100))]
+
+    #[test]
+    fn cached_snaps_equal_uncached_along_random_walks(
+        scene_desc in scene_strategy(),
+        desc in desc_strategy(),
+        start in near_grid_point(),
+        steps in prop::collection::vec((-0.06f64..0.06, -0.06f64..0.06, -0.06f64..0.06), 5..40),
+        edit_at in 0usize..40,
+    ) {
+        let Some((mut scene, objects)) = build(&scene_desc) else {
+            return Ok(());
+        };
+        let mut snapshot = scene.commit();
+        let mut cached = SnapContext::new();
+        let mut uncached = SnapContext::new();
+        uncached.coherence = false;
+        let (mut a, mut b, mut slow) = (Vec::new(), Vec::new(), Vec::new());
+        let mut counters = Default::default();
+        let mut p = start;
+        for (i, (x, y, z)) in steps.into_iter().enumerate() {
+            if i == edit_at {
+                // An edit: the first object moves a little.
+                scene.set_transform(objects[0], DAffine3::from_translation(DVec3::new(0.05, 0.0, 0.02))).unwrap();
+                snapshot = scene.commit();
+            }
+            p += DVec3::new(x, y, z);
+            let r = snap_candidates(&snapshot, &desc, p, &mut cached, &mut counters, &mut a).unwrap();
+            let s = snap_candidates(&snapshot, &desc, p, &mut uncached, &mut counters, &mut b).unwrap();
+            prop_assert!(same_candidates(&a, &b), "at {p}:\ncached {a:#?}\nuncached {b:#?}");
+            prop_assert_eq!(r, s);
+            let o = snap_brute_force(&snapshot, &desc, p, &mut SnapContext::new(), false, &mut slow).unwrap();
+            prop_assert_eq!(r, o);
         }
     }
 }

@@ -62,7 +62,8 @@ pub struct CursorStats {
     /// Pick calls (point, ray and pick-all).
     pub picks: u64,
     /// Picks in which the coherence cache answered at least one entity kind without a tree
-    /// search (from a neutral zone: its listed primitives only, or nothing).
+    /// search (from a neutral zone: its listed primitives only, or nothing), and snaps whose
+    /// search around the cursor the snap neutral zone skipped.
     pub cache_hits: u64,
     /// Exact primitive computations (closest point, overlap, ray–triangle): the paper's
     /// "nearest-point calculations".

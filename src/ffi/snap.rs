@@ -66,11 +66,27 @@ fn snap_desc_default() -> PickcubeSnapDesc {
         hysteresis: d.hysteresis,
         apparent_intersections: u32::from(d.apparent_intersections),
         object_mask: d.object_mask,
+        constrain: u32::from(d.constrain),
+        reserved: 0,
     }
 }
 
+/// `sizeof(PickcubeSnapDesc)` before `constrain` was added.
+const SNAP_DESC_SIZE_V1: usize = 368;
+/// `sizeof(PickcubeSnap)` of that header.
+const SNAP_SIZE_V1: usize = 400;
+
 /// Every `sizeof(PickcubeSnapDesc)` ever published, ascending.
-const SNAP_DESC_SIZES: &[usize] = &[std::mem::size_of::<PickcubeSnapDesc>()];
+const SNAP_DESC_SIZES: &[usize] = &[SNAP_DESC_SIZE_V1, std::mem::size_of::<PickcubeSnapDesc>()];
+
+/// How many bytes of `PickcubeSnap` a caller with this `PickcubeSnapDesc::struct_size` has.
+fn snap_size_for(desc_size: u32) -> usize {
+    if desc_size as usize <= SNAP_DESC_SIZE_V1 {
+        SNAP_SIZE_V1
+    } else {
+        std::mem::size_of::<PickcubeSnap>()
+    }
+}
 
 /// A `uint32_t` boolean: exactly 0 or 1.
 fn flag(value: u32, name: &str) -> Result<bool> {
@@ -121,11 +137,11 @@ fn priority_from(raw: &[u32; PICKCUBE_SNAP_MODE_COUNT]) -> Result<SnapPriority> 
     SnapPriority::from_raw(raw).map_err(|e| Error::new(e.kind(), format!("desc->{}", e.message())))
 }
 
-/// Reads, checks and converts a snap description.
+/// Reads, checks and converts a snap description; also returns its `struct_size`.
 ///
 /// # Safety
 /// `desc` must be NULL or point to a readable description of its `struct_size`.
-unsafe fn snap_desc_from(desc: *const PickcubeSnapDesc) -> Result<SnapDesc> {
+unsafe fn snap_desc_from(desc: *const PickcubeSnapDesc) -> Result<(SnapDesc, u32)> {
     // SAFETY: the caller guarantees `desc` is NULL or readable for its struct_size.
     let d = unsafe {
         read_sized(
@@ -245,6 +261,13 @@ unsafe fn snap_desc_from(desc: *const PickcubeSnapDesc) -> Result<SnapDesc> {
         )));
     }
     let apparent_intersections = flag(d.apparent_intersections, "apparent_intersections")?;
+    let constrain = flag(d.constrain, "constrain")?;
+    if d.reserved != 0 {
+        return Err(Error::invalid(format!(
+            "desc->reserved = {} must be 0",
+            d.reserved
+        )));
+    }
     let desc = SnapDesc {
         modes,
         priority,
@@ -257,11 +280,12 @@ unsafe fn snap_desc_from(desc: *const PickcubeSnapDesc) -> Result<SnapDesc> {
         hysteresis: h,
         apparent_intersections,
         object_mask: d.object_mask,
+        constrain,
     };
     // A backstop: the checks above cover every rule of the Rust validation.
     desc.validate()
         .map_err(|e| Error::new(e.kind(), format!("desc: {}", e.message())))?;
-    Ok(desc)
+    Ok((desc, d.struct_size))
 }
 
 /// `(hit_count, hits)`: the present hits first.
@@ -333,6 +357,19 @@ fn snap_to_c(snap: &Snap) -> PickcubeSnap {
         guide_radius,
         cursor: vec3(snap.cursor),
         tolerance: snap.tolerance,
+        constraint: snap
+            .constraint
+            .map_or(PICKCUBE_SNAP_NONE, |c| c.mode as u32),
+        constraint_index: snap.constraint.map_or(0, |c| c.index),
+        unconstrained_point: snap
+            .constraint
+            .map_or_else(PickcubeVec3d::default, |c| vec3(c.unconstrained)),
+        constraint_from: snap
+            .constraint
+            .map_or_else(PickcubeVec3d::default, |c| vec3(c.from)),
+        constraint_to: snap
+            .constraint
+            .map_or_else(PickcubeVec3d::default, |_| vec3(snap.point)),
     }
 }
 
@@ -369,9 +406,16 @@ fn candidate_to_c(c: &SnapCandidate) -> PickcubeSnapCandidate {
 /// feature caches (recognised circles, midpoints, face centroids; built once per mesh on
 /// first use), its special points and exact circles, the straight edges it hovered recently
 /// (for `PICKCUBE_SNAP_EXTENSION` and `_PARALLEL`; this call updates them) and the previous
-/// winner (for hysteresis; this call updates it). Snapping a different scene than the last
-/// call forgets the hover history and the previous winner. Counts in the statistics like a
-/// pick.
+/// winner (for hysteresis; this call updates it), and its snap neutral zone: when a snap finds
+/// nothing from the geometry around the cursor, the distance to the nearest vertex, edge,
+/// face, snap feature and special point it could have found is measured, and while the
+/// cursor stays within that distance minus the tolerance (same scene commit, mask, special
+/// points and circles), later snaps skip the search around the cursor (grid, ortho, polar,
+/// extension, parallel and apparent intersections are still computed). Results are identical
+/// either way; the zone is used when the cursor's `coherence` option is on, and such a snap
+/// counts as a cache hit in `pickcube_cursor_stats()`. Snapping a different scene than the
+/// last call forgets the hover history and the previous winner. Counts in the statistics
+/// like a pick.
 ///
 /// Threading as `pickcube_cursor_pick()`: reads the scene's last committed snapshot, any
 /// number of cursors at once. Allocates when a mesh is met for the first time (its feature
@@ -403,7 +447,7 @@ pub unsafe extern "C" fn pickcube_cursor_snap(
         // SAFETY: `scene` is NULL or a live scene (safety contract).
         let scene = unsafe { scene_ref(scene, "scene") }?;
         // SAFETY: `desc` is NULL or a readable description (safety contract).
-        let desc = unsafe { snap_desc_from(desc) }?;
+        let (desc, desc_size) = unsafe { snap_desc_from(desc) }?;
         // SAFETY: `out` is NULL or writable (this function's safety contract).
         let out = unsafe { Out::new(out, "out") }?;
         let mut guard = cursor.lock()?;
@@ -413,17 +457,28 @@ pub unsafe extern "C" fn pickcube_cursor_snap(
         let snap = state
             .cursor
             .snap(&snapshot, dvec3(position), &desc, &mut state.snap)?;
-        out.write(snap.as_ref().map_or_else(PickcubeSnap::default, snap_to_c));
+        let value = snap.as_ref().map_or_else(PickcubeSnap::default, snap_to_c);
+        // SAFETY: a caller with this desc size has a PickcubeSnap of at least this size.
+        unsafe { out.write_prefix(value, snap_size_for(desc_size)) };
         Ok(())
     })
 }
 
-/// Snaps where a camera ray points (desktop mouse snapping): the cursor is placed where the
-/// ray first meets a surface, else where it crosses the working plane (if given), else at the
-/// nearest vertex or edge point within the tolerance of the ray; then it snaps there like
-/// `pickcube_cursor_snap()` (a pixel tolerance is converted at that depth).
-/// `out->cursor` is that position. A ray that places no cursor, or no snap there, is
-/// `PICKCUBE_OK` with `out->mode == PICKCUBE_SNAP_NONE` and every other field zero.
+/// Snaps where a camera ray points (desktop mouse snapping). The entities that count are
+/// those close to the *ray*: over a hole seen obliquely, the hole's rim and centre are right
+/// under the mouse although the ray meets the far wall or the floor behind. The call snaps
+/// like `pickcube_cursor_snap()` at several positions on the ray and merges the candidates:
+/// the primary position (where the ray first meets a surface, else where it crosses the
+/// working plane, if given, else the nearest vertex or edge point within the tolerance of the
+/// ray), the working-plane crossing in front of it, and the ray's closest approaches to the
+/// vertices, edges, circle centres, midpoints, face centroids and special points within the
+/// tolerance of the ray (the 16 front-most). The ray up to the surface point plus the
+/// tolerance there is the sight segment (geometry behind the surface is hidden); each
+/// candidate's `distance` is from the sight segment, and it counts when that is within the
+/// tolerance at its depth (a pixel tolerance is converted there). Then the ranking of
+/// `PickcubeSnapDesc` decides. `out->cursor` is the primary position and `out->tolerance`
+/// the tolerance there. A ray that finds nothing is `PICKCUBE_OK` with
+/// `out->mode == PICKCUBE_SNAP_NONE` and every other field zero.
 ///
 /// Threading, state and allocation as `pickcube_cursor_snap()`.
 ///
@@ -450,7 +505,7 @@ pub unsafe extern "C" fn pickcube_cursor_snap_ray(
         // SAFETY: `ray` is NULL or readable (safety contract).
         let ray = unsafe { input_ref(ray, "ray") }?;
         // SAFETY: `desc` is NULL or a readable description (safety contract).
-        let desc = unsafe { snap_desc_from(desc) }?;
+        let (desc, desc_size) = unsafe { snap_desc_from(desc) }?;
         // SAFETY: `out` is NULL or writable (this function's safety contract).
         let out = unsafe { Out::new(out, "out") }?;
         let ray = Ray {
@@ -465,7 +520,9 @@ pub unsafe extern "C" fn pickcube_cursor_snap_ray(
         let snap = state
             .cursor
             .snap_ray(&snapshot, &ray, &desc, &mut state.snap)?;
-        out.write(snap.as_ref().map_or_else(PickcubeSnap::default, snap_to_c));
+        let value = snap.as_ref().map_or_else(PickcubeSnap::default, snap_to_c);
+        // SAFETY: a caller with this desc size has a PickcubeSnap of at least this size.
+        unsafe { out.write_prefix(value, snap_size_for(desc_size)) };
         Ok(())
     })
 }
@@ -508,7 +565,7 @@ pub unsafe extern "C" fn pickcube_cursor_snap_candidates(
         // SAFETY: `scene` is NULL or a live scene (safety contract).
         let scene = unsafe { scene_ref(scene, "scene") }?;
         // SAFETY: `desc` is NULL or a readable description (safety contract).
-        let desc = unsafe { snap_desc_from(desc) }?;
+        let (desc, _) = unsafe { snap_desc_from(desc) }?;
         // SAFETY: `candidates` is NULL or writable for `capacity` elements (safety contract).
         let out = unsafe { OutArray::new(candidates, capacity, "candidates", "capacity") }?;
         // SAFETY: `count` is NULL or writable (this function's safety contract).

@@ -898,6 +898,26 @@ pub(crate) fn interior_hit(
     Some(hit)
 }
 
+/// Distance from `position` to the nearest entity of `kind` among the objects visible to the
+/// request, searched up to `cap` (returns `cap` when nothing is closer).
+pub(crate) fn clearance(
+    snapshot: &Snapshot,
+    request: &PickRequest,
+    position: DVec3,
+    kind: EntityKind,
+    cap: f64,
+    scratch: &mut QueryScratch,
+) -> f64 {
+    let query = NearestQuery {
+        position,
+        kind,
+        cap,
+        k: 0,
+    };
+    let mut nearest = Vec::with_capacity(1);
+    nearest_primitives(snapshot, request, &query, scratch, &mut nearest)
+}
+
 /// A primitive near a point: its world distance from the point and where it lives.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct NearPrimitive {

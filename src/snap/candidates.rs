@@ -7,6 +7,7 @@ use glam::{DAffine3, DVec2, DVec3};
 use super::context::SnapContext;
 use super::features::{CircleFit, EdgeShape, FeatureKind, closest_on_polyline};
 use super::gather::{GSegment, GTriangle, Gathered};
+use super::view::{View, closest_segment_line};
 use super::{SnapCandidate, SnapDesc, SnapGuide, SnapIdentity, SnapMode, SnapRule};
 use crate::geom;
 use crate::query::{EntityKind, Hit, NO_INDEX};
@@ -49,6 +50,8 @@ pub(crate) struct Setup {
     pub need_segments: bool,
     pub need_faces: bool,
     pub need_features: bool,
+    /// The camera view for apparent intersections in it.
+    pub view: Option<View>,
 }
 
 impl Setup {
@@ -79,7 +82,7 @@ impl Setup {
                 grid: wp.grid_spacing,
             }
         });
-        Self {
+        let mut setup = Self {
             desc: *desc,
             position,
             tolerance,
@@ -93,7 +96,10 @@ impl Setup {
             need_segments,
             need_faces,
             need_features,
-        }
+            view: None,
+        };
+        setup.view = View::new(&setup);
+        setup
     }
 
     /// The working-plane normal when apparent intersections are wanted.
@@ -573,6 +579,82 @@ pub(crate) fn generate(
                 }
             }
         }
+        // Apparent intersections in the camera view: the screen projections cross within
+        // the radius of the cursor's pixel; the point is on the edge nearer to the eye.
+        if let Some(view) = &setup.view {
+            let world = |p: DVec3| position + p;
+            let vs = nearest_segments(&g.view_segments, |s| {
+                view.segment_distance(world(s.a), world(s.b))
+                    .unwrap_or(f64::INFINITY)
+            });
+            for (x_i, x) in vs.iter().enumerate() {
+                for y in &vs[x_i + 1..] {
+                    if same_polyline_neighbours(x, y) {
+                        continue;
+                    }
+                    let (Some((p0, p1)), Some((q0, q1))) = (
+                        view.project_segment(world(x.a), world(x.b)),
+                        view.project_segment(world(y.a), world(y.b)),
+                    ) else {
+                        continue;
+                    };
+                    let (d1, d2) = (p1 - p0, q1 - q0);
+                    let denom = d1.perp_dot(d2);
+                    if !(denom.abs() > 1e-12 * d1.length() * d2.length()) {
+                        continue;
+                    }
+                    let w = q0 - p0;
+                    let (s, t) = (w.perp_dot(d2) / denom, w.perp_dot(d1) / denom);
+                    if !((0.0..=1.0).contains(&s) && (0.0..=1.0).contains(&t)) {
+                        continue;
+                    }
+                    let crossing = p0 + d1 * s;
+                    if crossing.distance(view.cursor) > view.radius {
+                        continue;
+                    }
+                    let Some((o, d)) = view.line_through(crossing) else {
+                        continue;
+                    };
+                    let o = o - position;
+                    let sx = closest_segment_line(x.a, x.b, o, d);
+                    let sy = closest_segment_line(y.a, y.b, o, d);
+                    let px = x.a + (x.b - x.a) * sx;
+                    let py = y.a + (y.b - y.a) * sy;
+                    if px.distance(py) <= setup.gap {
+                        continue; // they meet in 3D: reported as such
+                    }
+                    let (near, far) = if (py - o).dot(d) < (px - o).dot(d) {
+                        ((y, sy, py), (x, sx, px))
+                    } else {
+                        ((x, sx, px), (y, sy, py))
+                    };
+                    if !sink.in_range(SnapMode::Intersection, near.2) {
+                        continue;
+                    }
+                    let hn = edge_hit(
+                        instance_of(near.0.obj),
+                        position,
+                        near.0.edge,
+                        near.0.segment as f64 + near.1,
+                        near.2,
+                    );
+                    let hf = edge_hit(
+                        instance_of(far.0.obj),
+                        position,
+                        far.0.edge,
+                        far.0.segment as f64 + far.1,
+                        far.2,
+                    );
+                    sink.offer(
+                        SnapMode::Intersection,
+                        near.2,
+                        [Some(hn), Some(hf)],
+                        3,
+                        SnapGuide::None,
+                    );
+                }
+            }
+        }
         // An edge piercing a face of another object.
         let triangles = nearest_triangles(&g.triangles);
         for s in &segments {
@@ -902,4 +984,83 @@ pub(crate) fn generate(
             }
         }
     }
+}
+
+/// The polar line indices worth testing for an in-plane direction at `phi` degrees in
+/// `[0, 360)`: the steps on either side of it and 0 (the wrap-around).
+fn polar_neighbours(phi: f64, step: f64) -> [u32; 3] {
+    let count = (360.0 / step).ceil() as u32;
+    let k0 = (phi / step).floor() as u32;
+    [k0, k0 + 1, 0].map(|k| if k >= count { 0 } else { k })
+}
+
+/// [`SnapDesc::constrain`]: the enabled ortho or polar line through the reference point
+/// nearest to the winner's point, as `(mode, line index, projected point)`. Ties go to ortho,
+/// then to the lower index.
+pub(crate) fn constrain(desc: &SnapDesc, winner: &SnapCandidate) -> Option<(SnapMode, u32, DVec3)> {
+    let r = desc.reference.filter(|_| desc.constrain)?;
+    let (ortho, polar) = (
+        desc.modes.contains(SnapMode::Ortho),
+        desc.modes.contains(SnapMode::Polar),
+    );
+    if !(ortho || polar) || matches!(winner.mode, SnapMode::Ortho | SnapMode::Polar) {
+        return None;
+    }
+    let rel = winner.point - r;
+    if rel == DVec3::ZERO {
+        return None;
+    }
+    let (u, v, n) = match desc.working_plane {
+        Some(wp) => wp.axes(),
+        None => (DVec3::X, DVec3::Y, DVec3::Z),
+    };
+    let mut best: Option<(f64, SnapMode, u32, DVec3)> = None;
+    let mut consider = |mode: SnapMode, index: u32, d: DVec3| {
+        let along = rel.dot(d);
+        let off = (rel - d * along).length();
+        if best.is_none_or(|b| off < b.0) {
+            best = Some((off, mode, index, r + d * along));
+        }
+    };
+    if ortho {
+        for (k, d) in [u, v, n].into_iter().enumerate() {
+            consider(SnapMode::Ortho, k as u32, d);
+        }
+    }
+    if polar {
+        let (x, y) = (rel.dot(u), rel.dot(v));
+        if x != 0.0 || y != 0.0 {
+            let step = desc.polar_step_degrees;
+            let mut phi = y.atan2(x).to_degrees();
+            if phi < 0.0 {
+                phi += 360.0;
+            }
+            let opposite = if phi >= 180.0 {
+                phi - 180.0
+            } else {
+                phi + 180.0
+            };
+            // The polar lines nearest to either direction of the winner; a line reached from
+            // both sides (two indices, directions 180° apart) counts once, as its lower index.
+            let mut ks: Vec<u32> = polar_neighbours(phi, step)
+                .into_iter()
+                .chain(polar_neighbours(opposite, step))
+                .collect();
+            ks.sort_unstable();
+            ks.dedup();
+            let mut lines: Vec<(u32, f64)> = Vec::with_capacity(ks.len());
+            for k in ks {
+                let a = (k as f64 * step) % 180.0;
+                let same = |b: f64| (a - b).abs() <= 1e-9 || (a - b).abs() >= 180.0 - 1e-9;
+                if !lines.iter().any(|&(_, b)| same(b)) {
+                    lines.push((k, a));
+                }
+            }
+            for (k, _) in lines {
+                let a = (k as f64 * step).to_radians();
+                consider(SnapMode::Polar, k, u * a.cos() + v * a.sin());
+            }
+        }
+    }
+    best.map(|(_, mode, index, point)| (mode, index, point))
 }

@@ -10,6 +10,7 @@ use super::SnapDesc;
 use super::candidates::Setup;
 use super::context::SnapContext;
 use super::features::MeshFeatures;
+use super::view::View;
 use crate::bvh::{TraversalCounters, boxes_overlap, ray_box_entry, traverse};
 use crate::error::Result;
 use crate::geom;
@@ -80,6 +81,9 @@ pub(crate) struct Gathered {
     /// Segments whose projection onto the working plane comes within the radius of the
     /// cursor's projection (for apparent intersections).
     pub line_segments: Vec<GSegment>,
+    /// Segments whose screen projection comes within the radius of the cursor's pixel (for
+    /// apparent intersections in the camera view).
+    pub view_segments: Vec<GSegment>,
     pub special: Vec<GSpecial>,
 }
 
@@ -91,6 +95,7 @@ impl Gathered {
         self.triangles.clear();
         self.features.clear();
         self.line_segments.clear();
+        self.view_segments.clear();
         self.special.clear();
     }
 
@@ -100,6 +105,8 @@ impl Gathered {
         self.segments
             .sort_unstable_by_key(|s| (s.obj, s.edge, s.segment));
         self.line_segments
+            .sort_unstable_by_key(|s| (s.obj, s.edge, s.segment));
+        self.view_segments
             .sort_unstable_by_key(|s| (s.obj, s.edge, s.segment));
         self.triangles.sort_unstable_by_key(|t| (t.obj, t.triangle));
         self.features.sort_unstable_by_key(|f| (f.obj, f.feature));
@@ -140,6 +147,12 @@ mod exact {
             <= radius
     }
 
+    /// The segment's screen projection within the view radius of the cursor's pixel.
+    #[inline]
+    pub fn segment_in_view(view: &View, position: DVec3, a: DVec3, b: DVec3) -> bool {
+        view.segment_near(position + a, position + b)
+    }
+
     /// The segment's projection onto the plane within `radius` of the cursor's projection.
     #[inline]
     pub fn segment_near_normal_line(a: DVec3, b: DVec3, n: DVec3, radius: f64) -> bool {
@@ -160,11 +173,14 @@ fn prune(radius: f64) -> f64 {
 }
 
 /// Accelerated gathering.
+/// With `skip_ball` (the snap neutral zone holds), the search around the cursor (vertices,
+/// segments, triangles, features, special points) is skipped: it would find nothing.
 pub(crate) fn gather(
     snapshot: &Snapshot,
     setup: &Setup,
     ctx: &mut SnapContext,
     counters: &mut TraversalCounters,
+    skip_ball: bool,
     out: &mut Gathered,
 ) {
     out.clear();
@@ -174,7 +190,7 @@ pub(crate) fn gather(
     let (lo_w, hi_w) = (setup.position - r, setup.position + r);
     let tree = &snapshot.tree;
     let mut slots: Vec<u32> = Vec::new();
-    if setup.need_region {
+    if setup.need_region && !skip_ball {
         let mut key = prune(r);
         traverse(
             &tree.tree,
@@ -233,11 +249,42 @@ pub(crate) fn gather(
             }
         });
     }
-    let mut all: Vec<u32> = slots.iter().chain(line_slots.iter()).copied().collect();
+    let mut view_slots: Vec<u32> = Vec::new();
+    if let Some(view) = &setup.view {
+        let mm = view.object_matrix(&glam::DAffine3::IDENTITY);
+        let bound = |lo: DVec3, hi: DVec3| {
+            if view.box_near(&mm, lo, hi) {
+                0.0
+            } else {
+                f64::INFINITY
+            }
+        };
+        let mut key = f64::INFINITY;
+        traverse(&tree.tree, &mut key, counters, bound, |first, count, _| {
+            for i in first..first + count {
+                let slot = tree.slots[i];
+                let Some(instance) = snapshot.slot(slot) else {
+                    continue;
+                };
+                if object_needed(instance, setup)
+                    && bound(instance.world_min, instance.world_max) == 0.0
+                {
+                    view_slots.push(slot);
+                }
+            }
+        });
+    }
+    let mut all: Vec<u32> = slots
+        .iter()
+        .chain(line_slots.iter())
+        .chain(view_slots.iter())
+        .copied()
+        .collect();
     all.sort_unstable();
     all.dedup();
     slots.sort_unstable();
     line_slots.sort_unstable();
+    view_slots.sort_unstable();
     for (obj, &slot) in all.iter().enumerate() {
         let instance = snapshot.slot(slot).expect("gathered slots are live");
         let features = if setup.need_features || setup.need_segments {
@@ -257,8 +304,13 @@ pub(crate) fn gather(
         if line_slots.binary_search(&slot).is_ok() {
             gather_line(instance, &object, obj, setup, counters, out);
         }
+        if view_slots.binary_search(&slot).is_ok() {
+            gather_view(instance, &object, obj, setup, counters, out);
+        }
     }
-    gather_special(snapshot, setup, ctx, false, out);
+    if !skip_ball {
+        gather_special(snapshot, setup, ctx, false, out);
+    }
     out.sort();
 }
 
@@ -380,6 +432,52 @@ fn gather_line(
                 let (a, b) = (object.vertex(s.a), object.vertex(s.b));
                 if exact::segment_near_normal_line(a, b, n, r) {
                     out.line_segments.push(GSegment {
+                        obj,
+                        edge: s.edge,
+                        segment: s.segment,
+                        ia: s.a,
+                        ib: s.b,
+                        a,
+                        b,
+                    });
+                }
+            }
+        },
+    );
+}
+
+fn gather_view(
+    instance: &ObjectInstance,
+    object: &ObjectFrame<'_>,
+    obj: u32,
+    setup: &Setup,
+    counters: &mut TraversalCounters,
+    out: &mut Gathered,
+) {
+    let Some(view) = &setup.view else {
+        return;
+    };
+    let trees = &instance.mesh.trees;
+    let mm = view.object_matrix(&instance.to_world);
+    let bound = |lo: DVec3, hi: DVec3| {
+        if view.box_near(&mm, lo, hi) {
+            0.0
+        } else {
+            f64::INFINITY
+        }
+    };
+    let mut key = f64::INFINITY;
+    traverse(
+        &trees.edges,
+        &mut key,
+        counters,
+        bound,
+        |first, count, _| {
+            for i in first..first + count {
+                let s = trees.edge_segments[i];
+                let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+                if exact::segment_in_view(view, setup.position, a, b) {
+                    out.view_segments.push(GSegment {
                         obj,
                         edge: s.edge,
                         segment: s.segment,
@@ -537,6 +635,24 @@ pub(crate) fn gather_brute_force(
                 }
             }
         }
+        if let Some(view) = &setup.view {
+            for e in 0..topology.edge_count() {
+                for (k, w) in topology.edge(e).windows(2).enumerate() {
+                    let (a, b) = (object.vertex(w[0]), object.vertex(w[1]));
+                    if exact::segment_in_view(view, setup.position, a, b) {
+                        out.view_segments.push(GSegment {
+                            obj,
+                            edge: e as u32,
+                            segment: k as u32,
+                            ia: w[0],
+                            ib: w[1],
+                            a,
+                            b,
+                        });
+                    }
+                }
+            }
+        }
         if let Some(n) = setup.line_normal() {
             for e in 0..topology.edge_count() {
                 for (k, w) in topology.edge(e).windows(2).enumerate() {
@@ -567,7 +683,7 @@ fn first_surface_point(
     ray: &Ray,
     object_mask: u32,
     counters: &mut TraversalCounters,
-) -> Option<DVec3> {
+) -> Option<f64> {
     let dir = ray.direction.normalize();
     let t_max = ray.max_distance;
     let origin = ray.origin;
@@ -624,28 +740,66 @@ fn first_surface_point(
     );
     counters.nodes_visited += inner.nodes_visited;
     counters.exact_tests += inner.exact_tests;
-    found.then(|| origin + dir * best_t)
+    found.then_some(best_t)
 }
 
-pub(crate) fn ray_position(
+/// First surface point along a ray by brute force: every triangle of every visible object,
+/// with the same arithmetic as [`first_surface_point`].
+fn first_surface_point_brute_force(
+    snapshot: &Snapshot,
+    ray: &Ray,
+    object_mask: u32,
+) -> Option<f64> {
+    let dir = ray.direction.normalize();
+    let origin = ray.origin;
+    let mut best: Option<f64> = None;
+    for instance in snapshot.objects() {
+        if instance.mask & object_mask == 0 {
+            continue;
+        }
+        let lo = instance.from_world.transform_point3(origin);
+        let ld = instance.from_world.transform_vector3(dir);
+        let mesh = &instance.mesh;
+        let p = |j: u32| mesh.positions[j as usize].as_dvec3();
+        for t3 in &mesh.trees.face_corners {
+            let limit = best.unwrap_or(ray.max_distance);
+            if let Some(t) = geom::ray_triangle(lo, ld, p(t3[0]), p(t3[1]), p(t3[2]), 0.0, limit) {
+                if best.is_none_or(|b| t < b) {
+                    best = Some(t);
+                }
+            }
+        }
+    }
+    best
+}
+
+/// Where a snap ray places the cursor (see [`super::snap_ray_position`]) and, when that is a
+/// surface point, its depth along the ray.
+pub(crate) fn ray_position_with(
     snapshot: &Snapshot,
     desc: &SnapDesc,
     ray: &Ray,
     counters: &mut TraversalCounters,
-) -> Result<Option<DVec3>> {
+    brute_force: bool,
+) -> Result<Option<(DVec3, Option<f64>)>> {
     desc.validate()?;
     ray.validate()?;
-    if let Some(p) = first_surface_point(snapshot, ray, desc.object_mask, counters) {
-        return Ok(Some(p));
-    }
     let dir = ray.direction.normalize();
+    let surface = if brute_force {
+        first_surface_point_brute_force(snapshot, ray, desc.object_mask)
+    } else {
+        first_surface_point(snapshot, ray, desc.object_mask, counters)
+    };
+    if let Some(t) = surface {
+        return Ok(Some((ray.origin + dir * t, Some(t))));
+    }
     if let Some(wp) = &desc.working_plane {
         let (_, _, n) = wp.axes();
         let denom = dir.dot(n);
         if denom.abs() > 1e-12 {
             let t = (wp.origin - ray.origin).dot(n) / denom;
             if t >= 0.0 && t <= ray.max_distance {
-                return Ok(Some(ray.origin + dir * t));
+                return Ok(Some((ray.origin + dir * t, None)));
             }
         }
     }
@@ -677,11 +831,24 @@ pub(crate) fn ray_position(
         ..PickRequest::default()
     };
     let mut scratch = crate::query::QueryScratch::default();
-    let hit = crate::query::pick_ray(snapshot, &request, ray, &mut scratch)?;
+    let hit = if brute_force {
+        crate::oracle::pick_ray(snapshot, &request, ray)?
+    } else {
+        crate::query::pick_ray(snapshot, &request, ray, &mut scratch)?
+    };
     counters.nodes_visited += scratch.counters.nodes_visited;
     counters.exact_tests += scratch.counters.exact_tests;
     Ok(hit.and_then(|h| {
         let tol = desc.world_tolerance(h.point).ok()?;
-        (h.distance <= tol).then_some(h.point)
+        (h.distance <= tol).then_some((h.point, None))
     }))
+}
+
+pub(crate) fn ray_position(
+    snapshot: &Snapshot,
+    desc: &SnapDesc,
+    ray: &Ray,
+    counters: &mut TraversalCounters,
+) -> Result<Option<DVec3>> {
+    Ok(ray_position_with(snapshot, desc, ray, counters, false)?.map(|p| p.0))
 }

@@ -40,6 +40,32 @@
 //! Every candidate lies within the tolerance of the cursor (world distance from the cursor to
 //! the snapped point); see [`SnapMode`] for what each mode produces.
 //!
+//! # Ray snaps
+//!
+//! [`snap_ray`] snaps where a camera ray points. The entities that matter are those close to
+//! the *ray*, not to one point on it: over a hole seen obliquely the ray meets the far wall
+//! (or the floor behind), while the hole's rim and centre, right under the mouse on screen,
+//! lie far from that point in 3D. So a ray snap runs the point snap at several positions on
+//! the ray and merges what they find:
+//! 1. the primary position [`snap_ray_position`]: where the ray first meets a surface, else
+//!    where it crosses the working plane, else the nearest vertex or edge point near the ray;
+//! 2. where the ray crosses the working plane, if that is in front of the sight end;
+//! 3. the ray's closest approaches to the vertices, edges (per edge, its segment nearest the
+//!    ray), snap features (circle centres, midpoints, face centroids) and special points that
+//!    come within the tolerance of the ray, the front-most [`MAX_RAY_SNAP_POSITIONS`]
+//!    distinct ones.
+//!
+//! The *sight segment* is the ray from its origin up to the surface point plus the tolerance
+//! there (the whole ray when no surface is met): geometry behind the surface is hidden. Each
+//! candidate's `distance` is its distance from the sight segment, and it is kept when that
+//! distance is within the tolerance at its depth (in pixels with a camera: converted at the
+//! candidate's foot on the ray; the previous winner within the hysteresis radius). Of the
+//! candidates with the same mode, entities and index found at several positions, the one
+//! nearest the ray is kept. Then the single ranking below decides; with a pixel tolerance a
+//! nearer entity has the smaller world distance for the same screen distance, so front-most
+//! wins among equals. The brute-force oracle [`snap_ray_brute_force`] follows the same
+//! definition.
+//!
 //! # Ranking
 //!
 //! [`compare_candidates`] is the single ranking function; the brute-force oracle
@@ -48,21 +74,49 @@
 //!    whatever the configured order (FreeCAD issue #15017: "Near" is almost always nearest);
 //! 2. the [`SnapPriority`] order (CAD default: endpoint, special, center, midpoint, angle,
 //!    intersection, perpendicular, extension, parallel, ortho, polar, near edge, near face,
-//!    grid);
+//!    grid); among intersections, real ones (in 3D, edge-face) before apparent ones (in the
+//!    working plane, in the camera view);
 //! 3. the distance from the cursor; with hysteresis, the previous winner's distance counts
 //!    `hysteresis × tolerance` less, and it stays eligible up to `(1 + hysteresis) × tolerance`;
 //! 4. ids, the mode-specific index and the coordinates, so the order is total.
+//!
+//! # Constraints
+//!
+//! [`SnapMode::Ortho`] and [`SnapMode::Polar`] produce candidates of their own: the cursor
+//! projected onto the axis and polar lines through the reference point. With
+//! [`SnapDesc::constrain`] they also act as constraints, as FreeCAD's `constrain`: the
+//! winner, whatever its mode, is projected onto the enabled ortho or polar line through the
+//! reference point nearest to its point, and [`Snap::constraint`] names the line (the mode,
+//! hits and guide stay the winner's). Ranking is unchanged: the candidates are ranked
+//! unconstrained, and the oracle applies the same projection.
 //!
 //! # Acceleration
 //!
 //! Candidates are gathered with the scene's trees: the object tree, then each mesh's vertex,
 //! edge and face trees, and a per-mesh tree over snap features (midpoints, face centroids,
 //! circles) built once per mesh and cached in the [`SnapContext`]. Nothing scans every entity.
+//!
+//! # Coherence
+//!
+//! Snapping reuses the cursor's coherence cache in the form of a *neutral zone* kept in the
+//! [`SnapContext`] (as the cursor's neutral zones for picks): when a snap finds no candidate
+//! from the geometry around the cursor, the context measures a lower bound of the distance to
+//! the nearest vertex, edge, face, snap feature (midpoint, face centroid, circle centre or
+//! circle) and special point of the kinds the modes need. While the cursor stays within that
+//! distance minus the gather radius (same snapshot, object mask, special points and circle
+//! data), nothing can come within reach, so later snaps skip the search around the cursor;
+//! grid, ortho, polar, extension and parallel candidates and apparent intersections are still
+//! computed. Results are identical to uncached snaps ([`SnapContext::coherence`] turns it
+//! off); [`SnapContext::neutral_zone_hits`] counts the skipped searches. The brute-force
+//! oracles never use it.
 
 mod candidates;
 mod context;
 mod features;
 mod gather;
+mod ray;
+mod view;
+mod zone;
 
 use std::cmp::Ordering;
 
@@ -75,6 +129,7 @@ use crate::scene::Snapshot;
 
 pub use candidates::{MAX_INTERSECTION_PRIMITIVES, SNAP_ANGLES_DEGREES};
 pub use context::{EdgeCircle, HOVER_HISTORY, SnapContext, SnapPoints};
+pub use ray::MAX_RAY_SNAP_POSITIONS;
 
 /// Number of snap modes (including the ORTHO and POLAR constraints).
 ///
@@ -103,8 +158,8 @@ impl SnapModes {
     ///
     /// cbindgen:ignore
     pub const ANGLE: Self = Self(1 << 3);
-    /// Intersections of two edges (3D, apparent in the working plane) and of an edge with a
-    /// face of another object. Only the [`MAX_INTERSECTION_PRIMITIVES`] segments and
+    /// Intersections of two edges (3D, apparent in the working plane, apparent in the camera
+    /// view) and of an edge with a face of another object. Only the [`MAX_INTERSECTION_PRIMITIVES`] segments and
     /// triangles nearest to the cursor are paired, which bounds the cost in dense regions.
     ///
     /// cbindgen:ignore
@@ -208,8 +263,10 @@ pub enum SnapMode {
     /// A point at `index` degrees on a circular edge. Hit: the edge; guide: the circle.
     Angle = 1 << 3,
     /// Where two edges meet (index 0: in 3D; 1: apparent, their projections onto the working
-    /// plane cross, the point lies on the plane) or an edge pierces a face of another object
-    /// (index 2). Hits: both entities.
+    /// plane cross, the point lies on the plane; 3: apparent in the camera view, their screen
+    /// projections cross within the tolerance of the cursor's pixel, the point lies on the
+    /// edge nearer to the eye at the crossing, the first hit) or an edge pierces a face of
+    /// another object (index 2). Hits: both entities.
     Intersection = 1 << 4,
     /// The foot of the perpendicular from the reference point onto an edge or face. Hit: the
     /// entity; guide: the line from the reference point to the foot.
@@ -419,6 +476,12 @@ impl SnapCamera {
     /// [`crate::ErrorKind::InvalidArgument`] for a non-finite or singular matrix, a
     /// non-positive viewport, or a position behind the camera (clip `w ≤ 0`).
     pub fn world_size(&self, position: DVec3, pixels: f64) -> Result<f64> {
+        self.check()?;
+        self.world_size_with(&self.view_projection.inverse(), position, pixels)
+    }
+
+    /// The checks of [`SnapCamera::world_size`] that do not depend on the position.
+    pub(crate) fn check(&self) -> Result<()> {
         let m = self.view_projection;
         if !m.is_finite() {
             return Err(Error::invalid("snap camera: view_projection is not finite"));
@@ -436,6 +499,18 @@ impl SnapCamera {
                 "snap camera: view_projection is singular (determinant {det:e})"
             )));
         }
+        Ok(())
+    }
+
+    /// [`SnapCamera::world_size`] with the inverse matrix given (computed once per call).
+    pub(crate) fn world_size_with(
+        &self,
+        inverse: &DMat4,
+        position: DVec3,
+        pixels: f64,
+    ) -> Result<f64> {
+        let m = self.view_projection;
+        let vp = self.viewport;
         let clip = m * position.extend(1.0);
         if !(clip.w > 0.0) {
             return Err(Error::invalid(format!(
@@ -444,9 +519,8 @@ impl SnapCamera {
             )));
         }
         let ndc = clip.truncate() / clip.w;
-        let inverse = m.inverse();
         let unproject = |n: DVec3| {
-            let w: DVec4 = inverse * n.extend(1.0);
+            let w: DVec4 = *inverse * n.extend(1.0);
             w.truncate() / w.w
         };
         let dx = unproject(ndc + DVec3::new(2.0 * pixels / vp.x, 0.0, 0.0)) - position;
@@ -544,10 +618,21 @@ pub struct SnapDesc {
     pub polar_step_degrees: f64,
     /// Hysteresis as a fraction of the tolerance, in `[0, 1]`; 0 disables it.
     pub hysteresis: f64,
-    /// Whether to report apparent intersections in the working plane.
+    /// Whether to report apparent intersections: in the working plane (when given) and in
+    /// the view of [`SnapDesc::camera`] (when given; see [`SnapMode::Intersection`], index 3:
+    /// the screen tolerance is the pixel tolerance, or the world tolerance converted to pixels
+    /// at the cursor).
     pub apparent_intersections: bool,
     /// Objects are considered when `object.mask & object_mask != 0`.
     pub object_mask: u32,
+    /// ORTHO and POLAR as constraints (FreeCAD's `constrain`): with a reference point and
+    /// either mode on, the winner's point, whatever its mode, is projected onto the enabled
+    /// ortho or polar line through the reference point nearest to it, and
+    /// [`Snap::constraint`] names the line. The projection need not lie within the tolerance.
+    /// A winner that is itself an ortho or polar candidate is left as it is. The candidates
+    /// (ortho and polar ones included, as the constrained cursor) are ranked unconstrained.
+    /// Default off.
+    pub constrain: bool,
 }
 
 impl Default for SnapDesc {
@@ -564,6 +649,7 @@ impl Default for SnapDesc {
             hysteresis: 0.0,
             apparent_intersections: true,
             object_mask: u32::MAX,
+            constrain: false,
         }
     }
 }
@@ -674,10 +760,11 @@ pub struct SnapCandidate {
     pub mode: SnapMode,
     /// The snapped point, world space.
     pub point: DVec3,
-    /// Distance from the cursor to `point`, world units.
+    /// Distance from the cursor to `point`, world units (ray snaps: from the sight segment).
     pub distance: f64,
     /// Up to two entities involved (first, second). Their `point` is the entity's point
-    /// nearest to the snapped point; `distance` is from the cursor to that point.
+    /// nearest to the snapped point; `distance` is from the cursor to that point (ray snaps:
+    /// from the snap position on the ray that found the candidate).
     pub hits: [Option<Hit>; 2],
     /// Mode-specific index; see [`SnapMode`] (otherwise [`crate::NO_INDEX`]).
     pub index: u32,
@@ -698,7 +785,7 @@ pub struct Snap {
     pub point: DVec3,
     /// The mode that won.
     pub mode: SnapMode,
-    /// Distance from the cursor, world units.
+    /// Distance from the cursor, world units (ray snaps: from the sight segment).
     pub distance: f64,
     /// Up to two entities involved.
     pub hits: [Option<Hit>; 2],
@@ -708,12 +795,32 @@ pub struct Snap {
     pub guide: SnapGuide,
     /// The rule that put it ahead of the runner-up.
     pub rule: SnapRule,
-    /// The cursor position the snap was computed for (the surface or plane point for rays).
+    /// The cursor position the snap was computed for (ray snaps: the primary position, the
+    /// surface or plane point, or the front-most snap position when there is none).
     pub cursor: DVec3,
-    /// The tolerance used, world units.
+    /// The tolerance used, world units (ray snaps: at [`Snap::cursor`]).
     pub tolerance: f64,
     /// How many candidates there were.
     pub candidate_count: u32,
+    /// With [`SnapDesc::constrain`]: the constraint line the winner's point was projected
+    /// onto (`point` is the projection; `mode`, `hits`, `index` and `guide` stay the
+    /// winner's).
+    pub constraint: Option<SnapConstraint>,
+}
+
+/// How a constrained snap ([`SnapDesc::constrain`]) was projected: onto the ortho or polar
+/// line through the reference point nearest to the winner's point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SnapConstraint {
+    /// [`SnapMode::Ortho`] or [`SnapMode::Polar`].
+    pub mode: SnapMode,
+    /// The line, numbered as the index of that mode's candidates: ortho 0, 1, 2 (working-plane
+    /// u, v, normal, or world x, y, z), polar `k` (at `k × polar step` degrees).
+    pub index: u32,
+    /// The winner's own point, before the projection.
+    pub unconstrained: DVec3,
+    /// The reference point: the constraint guide line runs from it to [`Snap::point`].
+    pub from: DVec3,
 }
 
 /// What the ranking needs besides the candidates: the order and the hysteresis margin.
@@ -735,7 +842,8 @@ fn hit_key(h: &Option<Hit>) -> (u64, u32, u32) {
 
 /// The ranking of snap candidates: `Less` means `a` wins over `b`, with the rule that decided.
 ///
-/// Near modes lose to precise ones; then priority; then distance (the sticky candidate's
+/// Near modes lose to precise ones; then priority (real intersections before apparent ones);
+/// then distance (the sticky candidate's
 /// distance reduced by the hysteresis margin); then hit ids, edge parameters, index and
 /// coordinates, so the order is total.
 pub fn compare_candidates(
@@ -753,6 +861,12 @@ pub fn compare_candidates(
         .cmp(&policy.priority.rank(b.mode));
     if rank != Ordering::Equal {
         return (rank, SnapRule::Priority);
+    }
+    // Within INTERSECTION, where edges really meet beats where they only appear to.
+    let apparent = |c: &SnapCandidate| c.mode == SnapMode::Intersection && matches!(c.index, 1 | 3);
+    let real = apparent(a).cmp(&apparent(b));
+    if real != Ordering::Equal {
+        return (real, SnapRule::Priority);
     }
     let credit = |c: &SnapCandidate| {
         if c.sticky {
@@ -823,8 +937,17 @@ impl SnapIdentity {
     }
 }
 
-fn to_snap(winner: &SnapCandidate, cursor: DVec3, tolerance: f64, count: usize) -> Snap {
-    Snap {
+/// The result for the winner: with [`SnapDesc::constrain`], its point projected onto the
+/// nearest constraint line (`distance` re-measured with `measure`).
+fn to_snap(
+    desc: &SnapDesc,
+    winner: &SnapCandidate,
+    cursor: DVec3,
+    tolerance: f64,
+    count: usize,
+    measure: impl Fn(DVec3) -> f64,
+) -> Snap {
+    let mut snap = Snap {
         point: winner.point,
         mode: winner.mode,
         distance: winner.distance,
@@ -835,14 +958,70 @@ fn to_snap(winner: &SnapCandidate, cursor: DVec3, tolerance: f64, count: usize) 
         cursor,
         tolerance,
         candidate_count: count as u32,
+        constraint: None,
+    };
+    if let Some((mode, index, point)) = candidates::constrain(desc, winner) {
+        snap.constraint = Some(SnapConstraint {
+            mode,
+            index,
+            unconstrained: winner.point,
+            from: desc
+                .reference
+                .expect("a constraint needs the reference point"),
+        });
+        snap.point = point;
+        snap.distance = measure(point);
     }
+    snap
 }
 
 /// How the candidates are gathered.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Gathering {
-    Accelerated,
+    /// With the trees; `cache`: with the snap neutral zone.
+    Accelerated {
+        cache: bool,
+    },
     BruteForce,
+}
+
+/// Gathers and generates the candidates around one position (unranked, appended to `out`);
+/// `hovered` receives the hovered straight edges, nearest first.
+#[allow(clippy::too_many_arguments)]
+fn collect(
+    snapshot: &Snapshot,
+    desc: &SnapDesc,
+    position: DVec3,
+    tolerance: f64,
+    ctx: &mut SnapContext,
+    counters: &mut crate::bvh::TraversalCounters,
+    gathering: Gathering,
+    out: &mut Vec<SnapCandidate>,
+    hovered: &mut Vec<(crate::scene::ObjectId, u32)>,
+) {
+    let margin = tolerance * desc.hysteresis;
+    let setup = candidates::Setup::new(desc, position, tolerance, margin);
+    let mut gathered = std::mem::take(&mut ctx.gathered);
+    let cached = matches!(gathering, Gathering::Accelerated { cache: true });
+    let mut skipped = false;
+    match gathering {
+        Gathering::Accelerated { cache } => {
+            if cache {
+                ctx.zone.moved_to(position);
+                skipped = zone::holds(snapshot, &setup, ctx);
+            } else {
+                ctx.zone.forget();
+            }
+            gather::gather(snapshot, &setup, ctx, counters, skipped, &mut gathered)
+        }
+        Gathering::BruteForce => gather::gather_brute_force(snapshot, &setup, ctx, &mut gathered),
+    }
+    let first = out.len();
+    candidates::generate(snapshot, &setup, ctx, &gathered, out, hovered);
+    ctx.gathered = gathered;
+    if cached && !skipped && !out[first..].iter().any(zone::from_ball) {
+        zone::measure(snapshot, &setup, ctx, counters);
+    }
 }
 
 /// The shared procedure: gather, generate, rank, update the context state.
@@ -861,26 +1040,131 @@ fn run(
     desc.validate()?;
     out.clear();
     let tolerance = desc.world_tolerance(position)?;
-    let margin = tolerance * desc.hysteresis;
-    let setup = candidates::Setup::new(desc, position, tolerance, margin);
-    let mut gathered = std::mem::take(&mut ctx.gathered);
-    match gathering {
-        Gathering::Accelerated => gather::gather(snapshot, &setup, ctx, counters, &mut gathered),
-        Gathering::BruteForce => gather::gather_brute_force(snapshot, &setup, ctx, &mut gathered),
-    }
     let mut hovered = Vec::new();
-    candidates::generate(snapshot, &setup, ctx, &gathered, out, &mut hovered);
-    ctx.gathered = gathered;
+    collect(
+        snapshot,
+        desc,
+        position,
+        tolerance,
+        ctx,
+        counters,
+        gathering,
+        out,
+        &mut hovered,
+    );
     let policy = RankingPolicy {
         priority: desc.priority,
-        hysteresis_margin: margin,
+        hysteresis_margin: tolerance * desc.hysteresis,
     };
     rank_candidates(&policy, out);
-    let result = out
-        .first()
-        .map(|w| to_snap(w, position, tolerance, out.len()));
+    let result = out.first().map(|w| {
+        to_snap(desc, w, position, tolerance, out.len(), |p| {
+            p.distance(position)
+        })
+    });
     if update_state {
         ctx.remember(out.first().map(SnapIdentity::of), &hovered);
+    }
+    Ok(result)
+}
+
+/// The ray procedure: snap positions along the ray, candidates at each, merged and measured
+/// from the sight segment, ranked by [`compare_candidates`].
+#[allow(clippy::too_many_arguments)]
+fn run_ray(
+    snapshot: &Snapshot,
+    desc: &SnapDesc,
+    ray: &Ray,
+    ctx: &mut SnapContext,
+    counters: &mut crate::bvh::TraversalCounters,
+    gathering: Gathering,
+    update_state: bool,
+    out: &mut Vec<SnapCandidate>,
+) -> Result<Option<Snap>> {
+    desc.validate()?;
+    ray.validate()?;
+    if let (ToleranceUnit::Pixels, Some(camera)) = (desc.tolerance_unit, &desc.camera) {
+        camera.check()?;
+    }
+    out.clear();
+    let brute_force = matches!(gathering, Gathering::BruteForce);
+    let primary = ray::primary(snapshot, desc, ray, counters, brute_force)?;
+    let primary = match primary {
+        Some((p, surface)) => {
+            let tolerance = desc.world_tolerance(p)?;
+            Some((p, tolerance, surface))
+        }
+        None => None,
+    };
+    let sight = ray::sight(
+        desc,
+        ray,
+        primary.and_then(|(_, tol, t)| t.map(|t| (t, tol))),
+    );
+    let mut positions: Vec<(DVec3, f64)> = Vec::new();
+    if let Some((p, tol, _)) = primary {
+        positions.push((p, tol));
+    }
+    let mut more = Vec::new();
+    more.extend(ray::plane_crossing(desc, &sight, ray.max_distance));
+    more.extend(ray::positions(
+        snapshot,
+        desc,
+        ctx,
+        &sight,
+        counters,
+        brute_force,
+    ));
+    for p in more {
+        if positions.iter().any(|(q, _)| *q == p) {
+            continue;
+        }
+        if let Ok(tol) = desc.world_tolerance(p) {
+            positions.push((p, tol));
+        }
+    }
+    let mut found = std::mem::take(&mut ctx.ray_found);
+    found.clear();
+    let mut hovered_all: Vec<(crate::scene::ObjectId, u32)> = Vec::new();
+    let mut hovered = Vec::new();
+    for &(p, tol) in &positions {
+        collect(
+            snapshot,
+            desc,
+            p,
+            tol,
+            ctx,
+            counters,
+            gathering,
+            &mut found,
+            &mut hovered,
+        );
+        for e in &hovered {
+            if !hovered_all.contains(e) {
+                hovered_all.push(*e);
+            }
+        }
+    }
+    ray::merge(&sight, &found, out);
+    ctx.ray_found = found;
+    let Some(&(cursor, tolerance)) = positions.first() else {
+        if update_state {
+            ctx.remember(None, &[]);
+        }
+        return Ok(None);
+    };
+    let policy = RankingPolicy {
+        priority: desc.priority,
+        hysteresis_margin: tolerance * desc.hysteresis,
+    };
+    rank_candidates(&policy, out);
+    let result = out.first().map(|w| {
+        to_snap(desc, w, cursor, tolerance, out.len(), |p| {
+            sight.measure(p - sight.origin).1
+        })
+    });
+    if update_state {
+        ctx.remember(out.first().map(SnapIdentity::of), &hovered_all);
     }
     Ok(result)
 }
@@ -900,13 +1184,14 @@ pub fn snap(
     counters: &mut crate::bvh::TraversalCounters,
 ) -> Result<Option<Snap>> {
     let mut out = std::mem::take(&mut ctx.candidates);
+    let cache = ctx.coherence;
     let r = run(
         snapshot,
         desc,
         position,
         ctx,
         counters,
-        Gathering::Accelerated,
+        Gathering::Accelerated { cache },
         true,
         &mut out,
     );
@@ -928,13 +1213,14 @@ pub fn snap_candidates(
     counters: &mut crate::bvh::TraversalCounters,
     out: &mut Vec<SnapCandidate>,
 ) -> Result<Option<Snap>> {
+    let cache = ctx.coherence;
     run(
         snapshot,
         desc,
         position,
         ctx,
         counters,
-        Gathering::Accelerated,
+        Gathering::Accelerated { cache },
         false,
         out,
     )
@@ -982,8 +1268,13 @@ pub fn snap_ray_position(
     gather::ray_position(snapshot, desc, ray, counters)
 }
 
-/// Snaps where a camera ray points: the cursor is placed by [`snap_ray_position`], then
-/// [`snap`] runs there (a pixel tolerance is converted at that depth).
+/// Snaps where a camera ray points (see "Ray snaps" in the module docs): the point snap runs
+/// at the ray's snap positions (the cursor placed by [`snap_ray_position`], the working-plane
+/// crossing in front of it, the closest approaches to nearby entities) and the candidates are
+/// measured from the ray. [`Snap::cursor`] is the first of those positions (the surface point
+/// when the ray meets a surface) and [`Snap::tolerance`] the tolerance there.
+///
+/// Updates the context's hover history and previous winner like [`snap`].
 ///
 /// # Errors
 /// As [`snap_ray_position`] and [`snap`].
@@ -994,23 +1285,106 @@ pub fn snap_ray(
     ctx: &mut SnapContext,
     counters: &mut crate::bvh::TraversalCounters,
 ) -> Result<Option<Snap>> {
-    desc.validate()?;
-    match snap_ray_position(snapshot, desc, ray, counters)? {
-        Some(position) => snap(snapshot, desc, position, ctx, counters),
-        None => Ok(None),
-    }
+    let mut out = std::mem::take(&mut ctx.candidates);
+    let cache = ctx.coherence;
+    let r = run_ray(
+        snapshot,
+        desc,
+        ray,
+        ctx,
+        counters,
+        Gathering::Accelerated { cache },
+        true,
+        &mut out,
+    );
+    ctx.candidates = out;
+    r
+}
+
+/// Every candidate of a ray snap, ranked (winner first), with the deciding rules; `distance`
+/// is from the ray. Replaces the contents of `out`; does not change the context's history or
+/// previous winner.
+///
+/// # Errors
+/// As [`snap_ray`].
+pub fn snap_ray_candidates(
+    snapshot: &Snapshot,
+    desc: &SnapDesc,
+    ray: &Ray,
+    ctx: &mut SnapContext,
+    counters: &mut crate::bvh::TraversalCounters,
+    out: &mut Vec<SnapCandidate>,
+) -> Result<Option<Snap>> {
+    let cache = ctx.coherence;
+    run_ray(
+        snapshot,
+        desc,
+        ray,
+        ctx,
+        counters,
+        Gathering::Accelerated { cache },
+        false,
+        out,
+    )
+}
+
+/// The brute-force ray snap oracle: the same positions, candidate rules, merge and ranking as
+/// [`snap_ray`], with every triangle, vertex, segment, feature and special point of every
+/// object tested (no tree at any level). Updates the context state like [`snap_ray`] when
+/// `update_state` is set.
+///
+/// # Errors
+/// As [`snap_ray`].
+pub fn snap_ray_brute_force(
+    snapshot: &Snapshot,
+    desc: &SnapDesc,
+    ray: &Ray,
+    ctx: &mut SnapContext,
+    update_state: bool,
+    out: &mut Vec<SnapCandidate>,
+) -> Result<Option<Snap>> {
+    let mut counters = crate::bvh::TraversalCounters::default();
+    run_ray(
+        snapshot,
+        desc,
+        ray,
+        ctx,
+        &mut counters,
+        Gathering::BruteForce,
+        update_state,
+        out,
+    )
 }
 
 impl Cursor {
-    fn account_snap(&mut self) {
+    /// Runs a snap call with the context's neutral zone on only when the cursor's coherence
+    /// option is on too, and counts it in the statistics (a cache hit when the zone skipped
+    /// the search around the cursor).
+    fn counted_snap<T>(
+        &mut self,
+        ctx: &mut SnapContext,
+        call: impl FnOnce(&mut SnapContext, &mut crate::bvh::TraversalCounters) -> T,
+    ) -> T {
+        let coherence = ctx.coherence;
+        ctx.coherence = coherence && self.options.coherence;
+        let hits = ctx.neutral_zone_hits();
+        let r = call(ctx, &mut self.scratch.counters);
+        ctx.coherence = coherence;
         self.stats.picks += 1;
+        if ctx.neutral_zone_hits() > hits {
+            self.stats.cache_hits += 1;
+        }
         let c = std::mem::take(&mut self.scratch.counters);
         self.stats.exact_computations += c.exact_tests;
         self.stats.nodes_visited += c.nodes_visited;
+        r
     }
 
     /// Snaps around a world-space position. See [`snap()`]. The cursor's pick settings are
-    /// not used (the [`SnapDesc`] carries everything); its statistics count the work.
+    /// not used (the [`SnapDesc`] carries everything); its statistics count the work (a cache
+    /// hit when the snap neutral zone skipped the search around the cursor). The neutral zone
+    /// is used when both [`SnapContext::coherence`] and the cursor's
+    /// [`crate::CursorOptions::coherence`] are on.
     ///
     /// # Errors
     /// As [`snap()`].
@@ -1021,12 +1395,12 @@ impl Cursor {
         desc: &SnapDesc,
         ctx: &mut SnapContext,
     ) -> Result<Option<Snap>> {
-        let r = snap(snapshot, desc, position, ctx, &mut self.scratch.counters);
-        self.account_snap();
-        r
+        self.counted_snap(ctx, |ctx, counters| {
+            snap(snapshot, desc, position, ctx, counters)
+        })
     }
 
-    /// Snaps where a camera ray points. See [`snap_ray()`].
+    /// Snaps where a camera ray points. See [`snap_ray()`] and [`Cursor::snap`].
     ///
     /// # Errors
     /// As [`snap_ray()`].
@@ -1037,12 +1411,13 @@ impl Cursor {
         desc: &SnapDesc,
         ctx: &mut SnapContext,
     ) -> Result<Option<Snap>> {
-        let r = snap_ray(snapshot, desc, ray, ctx, &mut self.scratch.counters);
-        self.account_snap();
-        r
+        self.counted_snap(ctx, |ctx, counters| {
+            snap_ray(snapshot, desc, ray, ctx, counters)
+        })
     }
 
-    /// Every candidate around a position, ranked. See [`snap_candidates()`].
+    /// Every candidate around a position, ranked. See [`snap_candidates()`] and
+    /// [`Cursor::snap`].
     ///
     /// # Errors
     /// As [`snap_candidates()`].
@@ -1054,15 +1429,8 @@ impl Cursor {
         ctx: &mut SnapContext,
         out: &mut Vec<SnapCandidate>,
     ) -> Result<Option<Snap>> {
-        let r = snap_candidates(
-            snapshot,
-            desc,
-            position,
-            ctx,
-            &mut self.scratch.counters,
-            out,
-        );
-        self.account_snap();
-        r
+        self.counted_snap(ctx, |ctx, counters| {
+            snap_candidates(snapshot, desc, position, ctx, counters, out)
+        })
     }
 }

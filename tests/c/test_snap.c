@@ -11,7 +11,7 @@
 #endif
 
 /* The ABI layout table of the snapping structs (the Rust side asserts the same numbers). */
-PC_STATIC_ASSERT(sizeof(PickcubeSnapDesc) == 368, snap_desc_size);
+PC_STATIC_ASSERT(sizeof(PickcubeSnapDesc) == 376, snap_desc_size);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, modes) == 4, snap_desc_modes);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, priority) == 8, snap_desc_priority);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, tolerance) == 64, snap_desc_tolerance);
@@ -24,12 +24,17 @@ PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, grid_spacing) == 328, snap_desc_grid
 PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, polar_step_degrees) == 344, snap_desc_polar);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, hysteresis) == 352, snap_desc_hysteresis);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, object_mask) == 364, snap_desc_mask);
-PC_STATIC_ASSERT(sizeof(PickcubeSnap) == 400, snap_size);
+PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, constrain) == 368, snap_desc_constrain);
+PC_STATIC_ASSERT(offsetof(PickcubeSnapDesc, reserved) == 372, snap_desc_reserved);
+PC_STATIC_ASSERT(sizeof(PickcubeSnap) == 480, snap_size);
 PC_STATIC_ASSERT(offsetof(PickcubeSnap, point) == 8, snap_point);
 PC_STATIC_ASSERT(offsetof(PickcubeSnap, hits) == 48, snap_hits);
 PC_STATIC_ASSERT(offsetof(PickcubeSnap, guide_kind) == 256, snap_guide_kind);
 PC_STATIC_ASSERT(offsetof(PickcubeSnap, guide_radius) == 360, snap_guide_radius);
 PC_STATIC_ASSERT(offsetof(PickcubeSnap, tolerance) == 392, snap_tolerance);
+PC_STATIC_ASSERT(offsetof(PickcubeSnap, constraint) == 400, snap_constraint);
+PC_STATIC_ASSERT(offsetof(PickcubeSnap, unconstrained_point) == 408, snap_unconstrained);
+PC_STATIC_ASSERT(offsetof(PickcubeSnap, constraint_to) == 456, snap_constraint_to);
 PC_STATIC_ASSERT(sizeof(PickcubeSnapCandidate) == 376, candidate_size);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapCandidate, winner) == 260, candidate_winner);
 PC_STATIC_ASSERT(offsetof(PickcubeSnapCandidate, sticky) == 264, candidate_sticky);
@@ -117,8 +122,8 @@ static void test_layout_query(void) {
     CHECK_EQ_U64(pickcube_struct_size(PICKCUBE_STRUCT_EDGE_CIRCLE), sizeof(PickcubeEdgeCircle));
     CHECK_EQ_U64(pickcube_struct_size(PICKCUBE_STRUCT_CURSOR_DESC), sizeof(PickcubeCursorDesc));
     CHECK_EQ_U64(pickcube_struct_size(13), 0);
-    CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_SNAP_DESC), 19);
-    CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_SNAP), 16);
+    CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_SNAP_DESC), 21);
+    CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_SNAP), 21);
     CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_SNAP_CANDIDATE), 16);
     CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_EDGE_CIRCLE), 5);
     CHECK_EQ_U64(pickcube_struct_field_count(PICKCUBE_STRUCT_CURSOR_DESC), 11);
@@ -142,6 +147,8 @@ static void test_layout_query(void) {
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_DESC, PickcubeSnapDesc, 16, hysteresis);
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_DESC, PickcubeSnapDesc, 17, apparent_intersections);
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_DESC, PickcubeSnapDesc, 18, object_mask);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_DESC, PickcubeSnapDesc, 19, constrain);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_DESC, PickcubeSnapDesc, 20, reserved);
 
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 0, mode);
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 1, index);
@@ -159,6 +166,11 @@ static void test_layout_query(void) {
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 13, guide_radius);
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 14, cursor);
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 15, tolerance);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 16, constraint);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 17, constraint_index);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 18, unconstrained_point);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 19, constraint_from);
+    LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP, PickcubeSnap, 20, constraint_to);
 
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_CANDIDATE, PickcubeSnapCandidate, 0, mode);
     LAYOUT_FIELD(PICKCUBE_STRUCT_SNAP_CANDIDATE, PickcubeSnapCandidate, 1, index);
@@ -183,7 +195,8 @@ static void test_layout_query(void) {
     LAYOUT_FIELD(PICKCUBE_STRUCT_EDGE_CIRCLE, PickcubeEdgeCircle, 3, normal);
     LAYOUT_FIELD(PICKCUBE_STRUCT_EDGE_CIRCLE, PickcubeEdgeCircle, 4, radius);
 
-    CHECK(pickcube_struct_field_offset(PICKCUBE_STRUCT_SNAP_DESC, 19) == SIZE_MAX);
+    CHECK(pickcube_struct_field_offset(PICKCUBE_STRUCT_SNAP_DESC, 21) == SIZE_MAX);
+    CHECK(pickcube_struct_field_offset(PICKCUBE_STRUCT_SNAP, 21) == SIZE_MAX);
     CHECK(pickcube_struct_field_offset(PICKCUBE_STRUCT_EDGE_CIRCLE, 5) == SIZE_MAX);
 }
 
@@ -219,6 +232,7 @@ static void test_constants_and_defaults(void) {
     CHECK(d.hysteresis == 0);
     CHECK(d.apparent_intersections == 1);
     CHECK(d.object_mask == 0xFFFFFFFFu);
+    CHECK(d.constrain == 0 && d.reserved == 0);
 
     CHECK(c.struct_size == sizeof(PickcubeCursorDesc));
     CHECK(c.coherence == 1);
@@ -466,6 +480,243 @@ static void test_ray_and_grid(void) {
     CHECK_OK(pickcube_cursor_snap_ray(cursor, scene, &ray, &d, &s));
     CHECK(s.mode == PICKCUBE_SNAP_NONE);
     pickcube_cursor_release(cursor);
+    pickcube_scene_release(scene);
+}
+
+/* A ray over a hole seen at 45 degrees: a flat annulus (inner radius 1, outer 2, 16
+ * segments) at z = 1 over a floor square at z = 0. The ray passes through the hole's centre
+ * and meets the floor 1.41 units behind it; the centre is under the mouse. */
+static void test_ray_over_hole(void) {
+    enum { N = 16 };
+    float ring[4 * N * 3];
+    uint32_t ring_tris[2 * N * 3];
+    const float floor_xyz[] = {-5, -5, 0, 5, -5, 0, 5, 5, 0, -5, 5, 0};
+    const uint32_t floor_tris[] = {0, 1, 2, 0, 2, 3};
+    PickcubeScene *scene = NULL;
+    PickcubeMeshDesc m;
+    PickcubeMeshId ring_mesh = 0, floor_mesh = 0;
+    PickcubeObjectId ring_object = 0, floor_object = 0;
+    PickcubeCursor *cursor = pc_cursor(0.05);
+    PickcubeSnapDesc d = snap_desc(0.1);
+    PickcubeRay ray;
+    PickcubeSnap s;
+    int i;
+    for (i = 0; i < N; i++) {
+        double a = 6.283185307179586 * i / N;
+        ring[6 * i + 0] = (float)cos(a);
+        ring[6 * i + 1] = (float)sin(a);
+        ring[6 * i + 2] = 1;
+        ring[6 * i + 3] = (float)(2 * cos(a));
+        ring[6 * i + 4] = (float)(2 * sin(a));
+        ring[6 * i + 5] = 1;
+    }
+    for (i = 0; i < N; i++) {
+        uint32_t in_i = (uint32_t)(2 * i), out_i = in_i + 1;
+        uint32_t in_j = (uint32_t)(2 * ((i + 1) % N)), out_j = in_j + 1;
+        uint32_t *t = ring_tris + 6 * i;
+        t[0] = in_i, t[1] = out_i, t[2] = out_j;
+        t[3] = in_i, t[4] = out_j, t[5] = in_j;
+    }
+    CHECK_OK(pickcube_scene_create(&scene));
+    m = pickcube_mesh_desc_default();
+    m.positions_f32 = ring;
+    m.position_count = 2 * N;
+    m.triangles = ring_tris;
+    m.triangle_index_count = 6 * N;
+    CHECK_OK(pickcube_scene_add_mesh(scene, &m, &ring_mesh));
+    m = pickcube_mesh_desc_default();
+    m.positions_f32 = floor_xyz;
+    m.position_count = 4;
+    m.triangles = floor_tris;
+    m.triangle_index_count = 6;
+    CHECK_OK(pickcube_scene_add_mesh(scene, &m, &floor_mesh));
+    CHECK_OK(pickcube_scene_add_object(scene, ring_mesh, NULL, 1, &ring_object));
+    CHECK_OK(pickcube_scene_add_object(scene, floor_mesh, NULL, 2, &floor_object));
+    CHECK_OK(pickcube_scene_commit(scene));
+
+    /* Through the centre (0, 0, 1) onto the floor at (1, 0, 0): CENTER, on the ray. */
+    ray.origin = pc_vec(-3, 0, 4);
+    ray.direction = pc_vec(1, 0, -1);
+    ray.max_distance = INFINITY;
+    memset(&s, 0xAB, sizeof s);
+    CHECK_OK(pickcube_cursor_snap_ray(cursor, scene, &ray, &d, &s));
+    CHECK(s.mode == PICKCUBE_SNAP_CENTER);
+    CHECK_VEC(s.point, 0, 0, 1, 1e-6);
+    CHECK(s.distance < 1e-6);
+    CHECK(s.hit_count == 1 && s.hits[0].object_id == ring_object && s.hits[0].user_data == 1);
+    CHECK_VEC(s.cursor, 1, 0, 0, EPS);
+    /* A point snap where the ray meets the floor sees only the floor. */
+    s = snap_at(cursor, scene, 1, 0, 0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_NEAR_FACE && s.hits[0].object_id == floor_object);
+
+    /* CENTER off, the ray 0.03 inside the rim point (1, 0, 1): that rim point (0 degrees, or
+     * the rim's end vertex if the loop starts there), 0.0212 from the ray. */
+    d.modes = PICKCUBE_SNAP_ALL & ~(uint32_t)PICKCUBE_SNAP_CENTER;
+    ray.origin = pc_vec(3.97, 0, 4);
+    ray.direction = pc_vec(-1, 0, -1);
+    CHECK_OK(pickcube_cursor_snap_ray(cursor, scene, &ray, &d, &s));
+    CHECK(s.mode == PICKCUBE_SNAP_ANGLE || s.mode == PICKCUBE_SNAP_ENDPOINT);
+    CHECK_VEC(s.point, 1, 0, 1, 1e-6);
+    CHECK_NEAR(s.distance, 0.03 / sqrt(2.0), 1e-6);
+    CHECK_VEC(s.cursor, -0.03, 0, 0, 1e-9);
+    /* Only the near modes: the rim edge, nearer the ray than the floor is (never). */
+    d.modes = PICKCUBE_SNAP_NEAR_EDGE;
+    CHECK_OK(pickcube_cursor_snap_ray(cursor, scene, &ray, &d, &s));
+    CHECK(s.mode == PICKCUBE_SNAP_NEAR_EDGE && s.hits[0].object_id == ring_object);
+    CHECK(s.distance < 0.0213);
+    CHECK_NEAR(s.point.z, 1, 1e-6);
+    pickcube_cursor_release(cursor);
+    pickcube_scene_release(scene);
+}
+
+/* ORTHO and POLAR as constraints: the end (4, 2, 0) of an edge from (4, 0, 0) wins and is
+ * projected onto the nearest ortho or polar line through the reference (2, 0.1, 0). */
+static void test_constrain(void) {
+    const float xyz[] = {4, 0, 0, 4, 2, 0};
+    const uint32_t offsets[] = {0, 2}, indices[] = {0, 1};
+    PickcubeScene *scene = wire_scene(xyz, 2, offsets, indices, 1, NULL, NULL);
+    PickcubeCursor *cursor = pc_cursor(0.05);
+    PickcubeSnapDesc d = snap_desc(0.1);
+    PickcubeSnap s;
+    unsigned char bytes[sizeof(PickcubeSnap)];
+    size_t i;
+    d.modes = PICKCUBE_SNAP_ENDPOINT | PICKCUBE_SNAP_ORTHO | PICKCUBE_SNAP_POLAR;
+    d.has_reference = 1;
+    d.reference = pc_vec(2, 0.1, 0);
+    /* Off (the default): the end itself. */
+    s = snap_at(cursor, scene, 4.03, 2.02, 0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_ENDPOINT && s.constraint == PICKCUBE_SNAP_NONE);
+    CHECK_VEC(s.point, 4, 2, 0, 0);
+    CHECK(s.constraint_index == 0);
+    CHECK_VEC(s.unconstrained_point, 0, 0, 0, 0);
+    CHECK_VEC(s.constraint_to, 0, 0, 0, 0);
+    /* On: the 45 degree polar line (0.07 away) beats the x axis line (1.9 away). */
+    d.constrain = 1;
+    s = snap_at(cursor, scene, 4.03, 2.02, 0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_ENDPOINT && s.hit_count == 1);
+    CHECK(s.constraint == PICKCUBE_SNAP_POLAR && s.constraint_index == 1);
+    CHECK_VEC(s.point, 3.95, 2.05, 0, EPS);
+    CHECK_VEC(s.unconstrained_point, 4, 2, 0, 0);
+    CHECK_VEC(s.constraint_from, 2, 0.1, 0, 0);
+    CHECK_VEC(s.constraint_to, 3.95, 2.05, 0, EPS);
+    CHECK_NEAR(s.distance, sqrt(0.08 * 0.08 + 0.03 * 0.03), EPS);
+    /* Ortho only: the x axis line through the reference. */
+    d.modes = PICKCUBE_SNAP_ENDPOINT | PICKCUBE_SNAP_ORTHO;
+    s = snap_at(cursor, scene, 4.03, 2.02, 0, &d);
+    CHECK(s.constraint == PICKCUBE_SNAP_ORTHO && s.constraint_index == 0);
+    CHECK_VEC(s.point, 4, 0.1, 0, EPS);
+    /* The same through a ray onto the end. */
+    {
+        PickcubeRay ray;
+        ray.origin = pc_vec(4.03, 2.02, 3);
+        ray.direction = pc_vec(0, 0, -1);
+        ray.max_distance = INFINITY;
+        d.has_working_plane = 1;
+        CHECK_OK(pickcube_cursor_snap_ray(cursor, scene, &ray, &d, &s));
+        CHECK(s.mode == PICKCUBE_SNAP_ENDPOINT && s.constraint == PICKCUBE_SNAP_ORTHO);
+        CHECK_VEC(s.point, 4, 0.1, 0, EPS);
+        d.has_working_plane = 0;
+    }
+    /* No reference: nothing to constrain to. */
+    d.has_reference = 0;
+    s = snap_at(cursor, scene, 4.03, 2.02, 0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_ENDPOINT && s.constraint == PICKCUBE_SNAP_NONE);
+    CHECK_VEC(s.point, 4, 2, 0, 0);
+
+    /* A caller compiled with the older header (PickcubeSnapDesc of 368 bytes, PickcubeSnap of
+     * 400): constrain lies past its desc and is ignored, and only 400 bytes of *out are
+     * written. */
+    d.has_reference = 1;
+    d.struct_size = 368;
+    memset(bytes, 0xAB, sizeof bytes);
+    CHECK_OK(pickcube_cursor_snap(cursor, scene, pc_vec(4.03, 2.02, 0), &d,
+                                  (PickcubeSnap *)(void *)bytes));
+    memcpy(&s, bytes, 400);
+    CHECK(s.mode == PICKCUBE_SNAP_ENDPOINT);
+    CHECK_VEC(s.point, 4, 2, 0, 0);
+    for (i = 400; i < sizeof bytes; i++) CHECK(bytes[i] == 0xAB);
+    pickcube_cursor_release(cursor);
+    pickcube_scene_release(scene);
+}
+
+/* Apparent intersections in the camera view: line A in z = 0 along x, line B one unit above
+ * along y, seen from above (orthographic, looking down -z: 1 pixel = 0.02 world units). */
+static void test_camera_apparent_intersection(void) {
+    const float xyz[] = {0, 5, 0, 5, 5, 0, 2, 3, 1, 2, 6, 1};
+    const uint32_t offsets[] = {0, 2, 4}, indices[] = {0, 1, 2, 3};
+    PickcubeScene *scene = wire_scene(xyz, 4, offsets, indices, 2, NULL, NULL);
+    PickcubeCursor *cursor = pc_cursor(0.05);
+    PickcubeSnapDesc d = snap_desc(0.1);
+    PickcubeSnap s;
+    PickcubeRay ray;
+    /* Without a camera: the nearest point of B. */
+    s = snap_at(cursor, scene, 2.02, 5.03, 1.0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_NEAR_EDGE && s.hits[0].element == 1);
+    /* With it: B hides A at (2, 5); the point is on B, the edge nearer the eye. */
+    d.has_camera = 1;
+    d.view_projection[0] = 0.1;
+    d.view_projection[5] = 0.1;
+    d.view_projection[10] = -0.1;
+    d.viewport[0] = 1000;
+    d.viewport[1] = 1000;
+    s = snap_at(cursor, scene, 2.02, 5.03, 1.0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_INTERSECTION && s.index == 3);
+    CHECK_VEC(s.point, 2, 5, 1, EPS);
+    CHECK(s.hit_count == 2 && s.hits[0].element == 1 && s.hits[1].element == 0);
+    CHECK_VEC(s.hits[1].point, 2, 5, 0, EPS);
+    /* The same in pixels (5 px = 0.1 world units). */
+    d.tolerance = 5;
+    d.tolerance_unit = PICKCUBE_TOLERANCE_PIXELS;
+    s = snap_at(cursor, scene, 2.02, 5.03, 1.0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_INTERSECTION && s.index == 3);
+    CHECK_NEAR(s.tolerance, 0.1, 1e-12);
+    /* A view ray straight down at the crossing. */
+    ray.origin = pc_vec(2.01, 5.01, 10);
+    ray.direction = pc_vec(0, 0, -1);
+    ray.max_distance = INFINITY;
+    CHECK_OK(pickcube_cursor_snap_ray(cursor, scene, &ray, &d, &s));
+    CHECK(s.mode == PICKCUBE_SNAP_INTERSECTION && s.index == 3);
+    CHECK_VEC(s.point, 2, 5, 1, EPS);
+    /* Apparent intersections off: only the edge. */
+    d.apparent_intersections = 0;
+    s = snap_at(cursor, scene, 2.02, 5.03, 1.0, &d);
+    CHECK(s.mode == PICKCUBE_SNAP_NEAR_EDGE);
+    pickcube_cursor_release(cursor);
+    pickcube_scene_release(scene);
+}
+
+/* Snapping reuses the cursor's coherence cache: a path hovering above the square (grid snaps
+ * only) and down to its corner gives identical snaps with coherence on and off; the cursor
+ * with coherence on counts cache hits. */
+static void test_snap_neutral_zone(void) {
+    PickcubeScene *scene = pc_quad_scene(NULL, NULL);
+    PickcubeCursor *on = cursor_with(0.05, 1, 0);
+    PickcubeCursor *off = cursor_with(0.05, 0, 0);
+    PickcubeCursorStats son, soff;
+    PickcubeSnapDesc d = snap_desc(0.05);
+    PickcubeSnap a, b;
+    int i, same = 1;
+    d.has_working_plane = 1;
+    d.plane_origin = pc_vec(0, 0, 0.5);
+    d.grid_spacing[0] = 0.25;
+    d.grid_spacing[1] = 0.25;
+    for (i = 0; i < 200; i++) {
+        double t = i / 199.0;
+        double z = 0.5 * (1 - t * t * t * t);
+        a = snap_at(on, scene, 0.2 + 0.78 * t, 0.3 + 0.68 * t, z, &d);
+        b = snap_at(off, scene, 0.2 + 0.78 * t, 0.3 + 0.68 * t, z, &d);
+        if (memcmp(&a, &b, sizeof a) != 0) same = 0;
+    }
+    CHECK(same);
+    CHECK(a.mode == PICKCUBE_SNAP_ENDPOINT);
+    CHECK_VEC(a.point, 1, 1, 0, EPS);
+    CHECK_OK(pickcube_cursor_stats(on, &son));
+    CHECK_OK(pickcube_cursor_stats(off, &soff));
+    CHECK_EQ_U64(son.picks, 200);
+    CHECK(son.cache_hits > 50);
+    CHECK(soff.cache_hits == 0);
+    pickcube_cursor_release(on);
+    pickcube_cursor_release(off);
     pickcube_scene_release(scene);
 }
 
@@ -1036,6 +1287,12 @@ static void test_bad_snap_desc(void) {
     d = pickcube_snap_desc_default();
     d.apparent_intersections = 2;
     CHECK_SNAP_REJECTED(PICKCUBE_ERROR_INVALID_ARGUMENT, "desc->apparent_intersections = 2", d);
+    d = pickcube_snap_desc_default();
+    d.constrain = 3;
+    CHECK_SNAP_REJECTED(PICKCUBE_ERROR_INVALID_ARGUMENT, "desc->constrain = 3 must be 0 or 1", d);
+    d = pickcube_snap_desc_default();
+    d.reserved = 1;
+    CHECK_SNAP_REJECTED(PICKCUBE_ERROR_INVALID_ARGUMENT, "desc->reserved = 1 must be 0", d);
 
     d = pickcube_snap_desc_default();
     d.struct_size = 0;
@@ -1047,7 +1304,7 @@ static void test_bad_snap_desc(void) {
     memset(&big, 0, sizeof big);
     big.desc = pickcube_snap_desc_default();
     big.desc.struct_size = (uint32_t)sizeof big;
-    CHECK_SNAP_REJECTED(PICKCUBE_ERROR_UNSUPPORTED, "desc->struct_size = 384 is larger", big.desc);
+    CHECK_SNAP_REJECTED(PICKCUBE_ERROR_UNSUPPORTED, "desc->struct_size = 392 is larger", big.desc);
 
     /* None of the rejected calls counted as a snap. */
     CHECK_OK(pickcube_cursor_stats(cursor, &stats));
@@ -1227,6 +1484,10 @@ int main(void) {
     RUN(test_perpendicular);
     RUN(test_extension);
     RUN(test_ray_and_grid);
+    RUN(test_ray_over_hole);
+    RUN(test_constrain);
+    RUN(test_camera_apparent_intersection);
+    RUN(test_snap_neutral_zone);
     RUN(test_pixel_tolerance);
     RUN(test_hysteresis);
     RUN(test_candidates);

@@ -259,7 +259,9 @@ namespace Pickcube.Native
         /// </summary>
         public ulong picks;
         /// <summary>
-        /// Picks answered from the coherence cache without exact recomputation.
+        /// Picks in which the coherence cache answered at least one entity kind without a tree
+        /// search (from a neutral zone: its listed primitives only, or nothing), and snaps whose
+        /// search around the cursor the snap neutral zone skipped (see `pickcube_cursor_snap()`).
         /// </summary>
         public ulong cache_hits;
         /// <summary>
@@ -388,10 +390,11 @@ namespace Pickcube.Native
     ///
     /// Ranking (first rule that differs decides; `PickcubeSnap::rule` says which):
     /// 1. a precise snap beats a "near" one (`_NEAR_EDGE`, `_NEAR_FACE`) whatever the order;
-    /// 2. the `priority` order;
-    /// 3. the distance from the cursor (with hysteresis, the previous winner's distance counts
-    ///    `hysteresis * tolerance` less, and it stays eligible up to `(1 + hysteresis) *
-    ///    tolerance`);
+    /// 2. the `priority` order (among `PICKCUBE_SNAP_INTERSECTION` snaps, real ones, `index` 0 and
+    ///    2, before apparent ones, `index` 1 and 3);
+    /// 3. the distance from the cursor (from the ray for `pickcube_cursor_snap_ray()`; with
+    ///    hysteresis, the previous winner's distance counts `hysteresis * tolerance` less, and it
+    ///    stays eligible up to `(1 + hysteresis) * tolerance`);
     /// 4. ids, index and coordinates, so the order is total.
     ///
     /// Layout (field index: offset): 0 `struct_size`: 0, 1 `modes`: 4, 2 `priority`: 8,
@@ -399,7 +402,13 @@ namespace Pickcube.Native
     /// 7 `viewport`: 208, 8 `has_reference`: 224, 9 `has_working_plane`: 228, 10 `reference`: 232,
     /// 11 `plane_origin`: 256, 12 `plane_normal`: 280, 13 `plane_u_axis`: 304,
     /// 14 `grid_spacing`: 328, 15 `polar_step_degrees`: 344, 16 `hysteresis`: 352,
-    /// 17 `apparent_intersections`: 360, 18 `object_mask`: 364; size 368.
+    /// 17 `apparent_intersections`: 360, 18 `object_mask`: 364, 19 `constrain`: 368,
+    /// 20 `reserved`: 372; size 376 (published sizes: 368, without `constrain` and `reserved`,
+    /// and 376).
+    ///
+    /// The `struct_size` also tells which `PickcubeSnap` the caller has: with 368 the library
+    /// writes only the first 400 bytes of `*out` (the `PickcubeSnap` of that header), with 376
+    /// all of it.
     /// </summary>
     [StructLayout(LayoutKind.Sequential)]
     public unsafe partial struct PickcubeSnapDesc
@@ -425,8 +434,8 @@ namespace Pickcube.Native
         public fixed uint priority[14];
         /// <summary>
         /// Snap radius around the cursor, in `tolerance_unit`: finite and `&gt;= 0`. Every
-        /// candidate lies within it (world distance from the cursor to the snapped point).
-        /// Default 0.01.
+        /// candidate lies within it (world distance from the cursor to the snapped point; for
+        /// rays, from the ray at the candidate's depth). Default 0.01.
         /// </summary>
         public double tolerance;
         /// <summary>
@@ -435,8 +444,8 @@ namespace Pickcube.Native
         /// </summary>
         public uint tolerance_unit;
         /// <summary>
-        /// 1: `view_projection` and `viewport` are given (needed for pixel tolerances); 0
-        /// (default): ignored.
+        /// 1: `view_projection` and `viewport` are given (needed for pixel tolerances; also
+        /// gives apparent intersections in the camera view); 0 (default): ignored.
         /// </summary>
         public uint has_camera;
         /// <summary>
@@ -456,8 +465,8 @@ namespace Pickcube.Native
         public uint has_reference;
         /// <summary>
         /// 1: the working plane (`plane_origin`, `plane_normal`, `plane_u_axis`, `grid_spacing`)
-        /// is given; 0 (default): no grid snaps and no apparent intersections, angle and polar
-        /// directions are measured in the world xy plane from +x.
+        /// is given; 0 (default): no grid snaps and no apparent intersections in a plane, angle
+        /// and polar directions are measured in the world xy plane from +x.
         /// </summary>
         public uint has_working_plane;
         /// <summary>
@@ -491,13 +500,31 @@ namespace Pickcube.Native
         /// </summary>
         public double hysteresis;
         /// <summary>
-        /// 1 (default): report apparent intersections in the working plane; 0: only 3D ones.
+        /// 1 (default): report apparent intersections in the working plane (with
+        /// `has_working_plane` = 1) and in the camera view (with `has_camera` = 1; the screen
+        /// tolerance is the pixel tolerance, or the world tolerance converted to pixels at the
+        /// cursor); 0: only 3D ones.
         /// </summary>
         public uint apparent_intersections;
         /// <summary>
         /// Objects are considered when `object_mask &amp; object's mask != 0`. Default `0xFFFFFFFF`.
         /// </summary>
         public uint object_mask;
+        /// <summary>
+        /// 1: `PICKCUBE_SNAP_ORTHO` and `_POLAR` act as constraints on the winner (FreeCAD's
+        /// `constrain`): with `has_reference` = 1 and either mode on, the winning snap's point,
+        /// whatever its mode, is projected onto the enabled ortho or polar line through the
+        /// reference point nearest to it (ties: ortho, then the lower index), and
+        /// `PickcubeSnap::constraint` names that line; the projection need not lie within the
+        /// tolerance. A winner that is itself an ortho or polar candidate is left as it is. The
+        /// candidates (`pickcube_cursor_snap_candidates()`) are ranked and listed unconstrained.
+        /// 0 (default): ortho and polar are only candidates of their own.
+        /// </summary>
+        public uint constrain;
+        /// <summary>
+        /// Must be 0.
+        /// </summary>
+        public uint reserved;
     }
 
     /// <summary>
@@ -507,8 +534,11 @@ namespace Pickcube.Native
     /// Layout (field index: offset): 0 `mode`: 0, 1 `index`: 4, 2 `point`: 8, 3 `distance`: 32,
     /// 4 `rule`: 40, 5 `hit_count`: 44, 6 `hits`: 48, 7 `guide_kind`: 256,
     /// 8 `candidate_count`: 260, 9 `guide_from`: 264, 10 `guide_to`: 288, 11 `guide_centre`: 312,
-    /// 12 `guide_normal`: 336, 13 `guide_radius`: 360, 14 `cursor`: 368, 15 `tolerance`: 392;
-    /// size 400.
+    /// 12 `guide_normal`: 336, 13 `guide_radius`: 360, 14 `cursor`: 368, 15 `tolerance`: 392,
+    /// 16 `constraint`: 400, 17 `constraint_index`: 404, 18 `unconstrained_point`: 408,
+    /// 19 `constraint_from`: 432, 20 `constraint_to`: 456; size 480 (published sizes: 400,
+    /// without the `constraint*` fields, and 480). How much is written follows the
+    /// `struct_size` of the `PickcubeSnapDesc` passed with it (see there).
     /// </summary>
     [StructLayout(LayoutKind.Sequential)]
     public unsafe partial struct PickcubeSnap
@@ -526,7 +556,8 @@ namespace Pickcube.Native
         /// </summary>
         public PickcubeVec3d point;
         /// <summary>
-        /// Distance from the cursor to `point`, world units.
+        /// Distance from the cursor to `point`, world units; for `pickcube_cursor_snap_ray()`
+        /// the distance from the ray's sight segment.
         /// </summary>
         public double distance;
         /// <summary>
@@ -572,13 +603,38 @@ namespace Pickcube.Native
         /// </summary>
         public double guide_radius;
         /// <summary>
-        /// The cursor position the snap was computed for (for a ray: where the ray placed it).
+        /// The cursor position the snap was computed for (for a ray: where the ray placed it, see
+        /// `pickcube_cursor_snap_ray()`).
         /// </summary>
         public PickcubeVec3d cursor;
         /// <summary>
         /// The tolerance used, in world units (a pixel tolerance converted at the cursor).
         /// </summary>
         public double tolerance;
+        /// <summary>
+        /// `PICKCUBE_SNAP_ORTHO` or `PICKCUBE_SNAP_POLAR` when `PickcubeSnapDesc::constrain`
+        /// projected `point` onto that constraint line through the reference point (`mode`,
+        /// `hits`, `index` and the guide stay the winner's); `PICKCUBE_SNAP_NONE` (0) otherwise.
+        /// </summary>
+        public uint constraint;
+        /// <summary>
+        /// The constraint line, numbered as the `index` of that mode's snaps: ortho 0, 1, 2
+        /// (working-plane u, v, normal, or world x, y, z), polar `k` (`k * polar_step_degrees`).
+        /// 0 without a constraint.
+        /// </summary>
+        public uint constraint_index;
+        /// <summary>
+        /// The winner's own point before the projection; zero without a constraint.
+        /// </summary>
+        public PickcubeVec3d unconstrained_point;
+        /// <summary>
+        /// The constraint guide line (dotted in a UI): from the reference point...
+        /// </summary>
+        public PickcubeVec3d constraint_from;
+        /// <summary>
+        /// ... to the constrained `point`. Both zero without a constraint.
+        /// </summary>
+        public PickcubeVec3d constraint_to;
     }
 
     /// <summary>
@@ -873,7 +929,10 @@ namespace Pickcube.Native
         public const uint PICKCUBE_SNAP_ANGLE = 8;
         /// <summary>
         /// Snap mode flag: where two edges meet (`index` 0: in 3D; 1: apparent, their projections
-        /// onto the working plane cross, the point lies on the plane) or an edge pierces a face of
+        /// onto the working plane cross, the point lies on the plane; 3: apparent in the camera view
+        /// of `PickcubeSnapDesc::view_projection` (`has_camera` = 1), their screen projections cross
+        /// within the tolerance of the cursor's pixel but they do not meet in 3D, the point lies on
+        /// the edge nearer to the eye at the crossing, the first hit) or an edge pierces a face of
         /// another object (`index` 2). Hits: both entities.
         /// </summary>
         public const uint PICKCUBE_SNAP_INTERSECTION = 16;
@@ -1437,9 +1496,16 @@ namespace Pickcube.Native
         /// feature caches (recognised circles, midpoints, face centroids; built once per mesh on
         /// first use), its special points and exact circles, the straight edges it hovered recently
         /// (for `PICKCUBE_SNAP_EXTENSION` and `_PARALLEL`; this call updates them) and the previous
-        /// winner (for hysteresis; this call updates it). Snapping a different scene than the last
-        /// call forgets the hover history and the previous winner. Counts in the statistics like a
-        /// pick.
+        /// winner (for hysteresis; this call updates it), and its snap neutral zone: when a snap finds
+        /// nothing from the geometry around the cursor, the distance to the nearest vertex, edge,
+        /// face, snap feature and special point it could have found is measured, and while the
+        /// cursor stays within that distance minus the tolerance (same scene commit, mask, special
+        /// points and circles), later snaps skip the search around the cursor (grid, ortho, polar,
+        /// extension, parallel and apparent intersections are still computed). Results are identical
+        /// either way; the zone is used when the cursor's `coherence` option is on, and such a snap
+        /// counts as a cache hit in `pickcube_cursor_stats()`. Snapping a different scene than the
+        /// last call forgets the hover history and the previous winner. Counts in the statistics
+        /// like a pick.
         ///
         /// Threading as `pickcube_cursor_pick()`: reads the scene's last committed snapshot, any
         /// number of cursors at once. Allocates when a mesh is met for the first time (its feature
@@ -1462,12 +1528,21 @@ namespace Pickcube.Native
         public static extern int pickcube_cursor_snap(IntPtr cursor, IntPtr scene, PickcubeVec3d position, PickcubeSnapDesc* desc, PickcubeSnap* @out);
 
         /// <summary>
-        /// Snaps where a camera ray points (desktop mouse snapping): the cursor is placed where the
-        /// ray first meets a surface, else where it crosses the working plane (if given), else at the
-        /// nearest vertex or edge point within the tolerance of the ray; then it snaps there like
-        /// `pickcube_cursor_snap()` (a pixel tolerance is converted at that depth).
-        /// `out-&gt;cursor` is that position. A ray that places no cursor, or no snap there, is
-        /// `PICKCUBE_OK` with `out-&gt;mode == PICKCUBE_SNAP_NONE` and every other field zero.
+        /// Snaps where a camera ray points (desktop mouse snapping). The entities that count are
+        /// those close to the *ray*: over a hole seen obliquely, the hole's rim and centre are right
+        /// under the mouse although the ray meets the far wall or the floor behind. The call snaps
+        /// like `pickcube_cursor_snap()` at several positions on the ray and merges the candidates:
+        /// the primary position (where the ray first meets a surface, else where it crosses the
+        /// working plane, if given, else the nearest vertex or edge point within the tolerance of the
+        /// ray), the working-plane crossing in front of it, and the ray's closest approaches to the
+        /// vertices, edges, circle centres, midpoints, face centroids and special points within the
+        /// tolerance of the ray (the 16 front-most). The ray up to the surface point plus the
+        /// tolerance there is the sight segment (geometry behind the surface is hidden); each
+        /// candidate's `distance` is from the sight segment, and it counts when that is within the
+        /// tolerance at its depth (a pixel tolerance is converted there). Then the ranking of
+        /// `PickcubeSnapDesc` decides. `out-&gt;cursor` is the primary position and `out-&gt;tolerance`
+        /// the tolerance there. A ray that finds nothing is `PICKCUBE_OK` with
+        /// `out-&gt;mode == PICKCUBE_SNAP_NONE` and every other field zero.
         ///
         /// Threading, state and allocation as `pickcube_cursor_snap()`.
         ///
@@ -1627,8 +1702,8 @@ namespace Pickcube.Native
             new StructLayoutInfo(Api.PICKCUBE_STRUCT_CURSOR_DESC, "PickcubeCursorDesc", typeof(PickcubeCursorDesc), new string[] { "struct_size", "shape", "pick_distance", "orientation", "filter", "priority", "object_mask", "reserved", "coherence", "reserved2", "stickiness" }),
             new StructLayoutInfo(Api.PICKCUBE_STRUCT_CURSOR_STATS, "PickcubeCursorStats", typeof(PickcubeCursorStats), new string[] { "picks", "cache_hits", "exact_computations", "nodes_visited" }),
             new StructLayoutInfo(Api.PICKCUBE_STRUCT_HIT, "PickcubeHit", typeof(PickcubeHit), new string[] { "kind", "element", "object_id", "user_data", "mesh_id", "triangle", "reserved", "point", "normal", "distance", "edge_parameter" }),
-            new StructLayoutInfo(Api.PICKCUBE_STRUCT_SNAP_DESC, "PickcubeSnapDesc", typeof(PickcubeSnapDesc), new string[] { "struct_size", "modes", "priority", "tolerance", "tolerance_unit", "has_camera", "view_projection", "viewport", "has_reference", "has_working_plane", "reference", "plane_origin", "plane_normal", "plane_u_axis", "grid_spacing", "polar_step_degrees", "hysteresis", "apparent_intersections", "object_mask" }),
-            new StructLayoutInfo(Api.PICKCUBE_STRUCT_SNAP, "PickcubeSnap", typeof(PickcubeSnap), new string[] { "mode", "index", "point", "distance", "rule", "hit_count", "hits_0", "guide_kind", "candidate_count", "guide_from", "guide_to", "guide_centre", "guide_normal", "guide_radius", "cursor", "tolerance" }),
+            new StructLayoutInfo(Api.PICKCUBE_STRUCT_SNAP_DESC, "PickcubeSnapDesc", typeof(PickcubeSnapDesc), new string[] { "struct_size", "modes", "priority", "tolerance", "tolerance_unit", "has_camera", "view_projection", "viewport", "has_reference", "has_working_plane", "reference", "plane_origin", "plane_normal", "plane_u_axis", "grid_spacing", "polar_step_degrees", "hysteresis", "apparent_intersections", "object_mask", "constrain", "reserved" }),
+            new StructLayoutInfo(Api.PICKCUBE_STRUCT_SNAP, "PickcubeSnap", typeof(PickcubeSnap), new string[] { "mode", "index", "point", "distance", "rule", "hit_count", "hits_0", "guide_kind", "candidate_count", "guide_from", "guide_to", "guide_centre", "guide_normal", "guide_radius", "cursor", "tolerance", "constraint", "constraint_index", "unconstrained_point", "constraint_from", "constraint_to" }),
             new StructLayoutInfo(Api.PICKCUBE_STRUCT_SNAP_CANDIDATE, "PickcubeSnapCandidate", typeof(PickcubeSnapCandidate), new string[] { "mode", "index", "point", "distance", "rule", "hit_count", "hits_0", "guide_kind", "winner", "sticky", "reserved", "guide_from", "guide_to", "guide_centre", "guide_normal", "guide_radius" }),
             new StructLayoutInfo(Api.PICKCUBE_STRUCT_EDGE_CIRCLE, "PickcubeEdgeCircle", typeof(PickcubeEdgeCircle), new string[] { "edge", "reserved", "centre", "normal", "radius" }),
         };
