@@ -35,7 +35,9 @@
 
 use glam::DVec3;
 
+use crate::bvh::boxes_overlap;
 use crate::error::Result;
+use crate::geom;
 use crate::query::{
     Candidate, EntityKind, FrameCache, Hit, NearPrimitive, NearestQuery, PickRequest, QueryFrame,
     QueryScratch, RegionShape, best_of_kinds_from, candidate_objects, check_position, compare_hits,
@@ -101,6 +103,8 @@ pub(crate) struct Coherence {
     /// measuring it would only add work.
     backoff: [u32; 3],
     backoff_len: [u32; 3],
+    /// Zones to re-measure at the next pick (their answers have become dearer than searches).
+    recentre: [bool; 3],
     /// Lists of dropped zones, reused so that measuring does not allocate.
     spare: Vec<Vec<NearPrimitive>>,
     /// Bumped whenever the face zone changes; the inside set below is valid for one stamp.
@@ -201,6 +205,10 @@ impl Coherence {
     ) -> Option<Option<Candidate>> {
         let index = kind_index(kind);
         let position = frame.position;
+        if std::mem::take(&mut self.recentre[index]) {
+            self.drop_zone(index);
+            return None;
+        }
         let zone = self.zones[index].as_ref()?;
         let moved = zone.centre.distance(position);
         let slack = zone_slack(zone, position);
@@ -219,14 +227,27 @@ impl Coherence {
         zone.commit = snapshot.commit_number();
         // A listed primitive is at least `d − moved` from the cursor: it can meet the region
         // only if that is at most r, and beat the best so far only if it is below its distance.
+        // Its box (relative to the centre) gives a sharper test of both.
         let reach = r + moved + slack;
+        let cursor = position - zone.centre;
+        let (region_lo, region_hi) = (
+            frame.world_min - zone.centre - slack,
+            frame.world_max - zone.centre + slack,
+        );
         let mut best: Option<Candidate> = None;
         for e in &zone.near {
             if e.distance > reach {
                 break;
             }
-            if best.is_some_and(|b| e.distance - moved - slack > b.hit.distance * (1.0 + 1e-9)) {
+            let best_distance = best.map_or(f64::INFINITY, |b| b.hit.distance * (1.0 + 1e-9));
+            if e.distance - moved - slack > best_distance {
                 break;
+            }
+            if !boxes_overlap(e.lo, e.hi, region_lo, region_hi)
+                || geom::distance_squared_point_aabb(cursor, e.lo, e.hi).sqrt() - slack
+                    > best_distance
+            {
+                continue;
             }
             let object = frames.get(snapshot, e.slot, frame);
             let key = best.map_or(f64::INFINITY, |b| prune_key(b.hit.distance));
@@ -240,7 +261,13 @@ impl Coherence {
                 offer(&mut best, request.priority, candidate);
             }
         }
-        self.zone_saved[index] += self.search_work[index] - (work(scratch) - before);
+        let answer_work = work(scratch) - before;
+        self.zone_saved[index] += self.search_work[index] - answer_work;
+        // The bounds `d − moved` weaken as the cursor moves away from the centre; once an
+        // answer costs more than a search would, the zone is re-measured where the cursor is.
+        if self.search_work[index] > 0.0 && answer_work > self.search_work[index] {
+            self.recentre[index] = true;
+        }
         Some(best)
     }
 
@@ -296,6 +323,7 @@ impl Coherence {
         };
         let clearance = nearest_primitives(snapshot, request, &query, scratch, &mut near);
         self.zone_saved[index] = 0.0;
+        self.recentre[index] = false;
         if index == 2 {
             self.face_zone_stamp += 1;
         }

@@ -443,6 +443,27 @@ fn search_kind(
 }
 
 impl ObjectFrame<'_> {
+    /// The box of primitive slot `i` of the `kind` tree in the query frame.
+    pub(crate) fn primitive_box(&self, kind: EntityKind, i: usize) -> (DVec3, DVec3) {
+        let trees = &self.instance.mesh.trees;
+        match kind {
+            EntityKind::Vertex => {
+                let q = self.vertex(trees.vertex_points[i]);
+                (q, q)
+            }
+            EntityKind::Edge => {
+                let s = trees.edge_segments[i];
+                let (a, b) = (self.vertex(s.a), self.vertex(s.b));
+                (a.min(b), a.max(b))
+            }
+            _ => {
+                let c = trees.face_corners[i];
+                let (a, b, cc) = (self.vertex(c[0]), self.vertex(c[1]), self.vertex(c[2]));
+                (a.min(b).min(cc), a.max(b).max(cc))
+            }
+        }
+    }
+
     /// Exact evaluation of primitive slot `i` of the `kind` tree: the hit (nearest point,
     /// distance, element) when its squared distance is at most `key` and, if `in_region` is
     /// set, it meets the region. The one place where primitives are evaluated, so fresh picks,
@@ -918,10 +939,13 @@ pub(crate) fn clearance(
     nearest_primitives(snapshot, request, &query, scratch, &mut nearest)
 }
 
-/// A primitive near a point: its world distance from the point and where it lives.
+/// A primitive near a point: its world distance from the point, its world box relative to
+/// the point, and where it lives.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct NearPrimitive {
     pub distance: f64,
+    pub lo: DVec3,
+    pub hi: DVec3,
     /// Object slot.
     pub slot: u32,
     /// Primitive slot in the object's tree of the kind.
@@ -990,8 +1014,11 @@ pub(crate) fn nearest_primitives(
                     if hit.distance >= horizon(out) {
                         continue;
                     }
+                    let (lo, hi) = object.primitive_box(kind, i);
                     let entry = NearPrimitive {
                         distance: hit.distance,
+                        lo,
+                        hi,
                         slot,
                         primitive: i as u32,
                     };
