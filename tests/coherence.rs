@@ -7,7 +7,7 @@ mod common;
 use common::*;
 use glam::{DAffine3, DVec3};
 use pickcube::{
-    Cursor, CursorOptions, EntityKind, Hit, MeshDesc, PickRequest, Positions, Scene, oracle,
+    Cursor, CursorOptions, EntityKind, Hit, MeshDesc, PickRequest, Positions, Ray, Scene, oracle,
 };
 use proptest::prelude::{ProptestConfig, any, proptest};
 
@@ -67,8 +67,40 @@ fn walk(seed: u64, offset: DVec3) {
     }
 }
 
+/// Rays from a fixed eye along a coherent mouse path, with a cached cursor: every step equals
+/// the brute-force ray pick.
+fn ray_walk(seed: u64, offset: DVec3) {
+    let mut rng = Rng::new(seed);
+    let mut scene = random_scene(&mut rng, offset);
+    let snapshot = scene.scene.commit();
+    let request = random_request(&mut rng);
+    let mut cached = Cursor::new(request).unwrap();
+    let eye = offset + rng.vec(-6.0, 6.0);
+    let mut target = offset + rng.vec(-2.0, 2.0);
+    let velocity = rng.vec(-1.0, 1.0) * 0.05;
+    for step in 0..120 {
+        target += velocity + rng.vec(-1.0, 1.0) * 0.01;
+        let mut ray = Ray::new(eye, target - eye);
+        if step % 17 == 16 {
+            ray.max_distance = rng.range(0.5, 8.0);
+        }
+        let got = cached.pick_ray(&snapshot, &ray).unwrap();
+        let want = oracle::pick_ray(&snapshot, &request, &ray).unwrap();
+        assert_same_hit(
+            got.as_ref(),
+            want.as_ref(),
+            &format!("seed {seed}, ray step {step} {ray:?}, {request:?}"),
+        );
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 160, .. ProptestConfig::default() })]
+
+    #[test]
+    fn cached_ray_picks_equal_brute_force_along_mouse_paths(seed in any::<u64>()) {
+        ray_walk(seed, DVec3::ZERO);
+    }
 
     #[test]
     fn cached_picks_equal_brute_force_along_random_paths(seed in any::<u64>()) {

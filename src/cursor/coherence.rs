@@ -185,6 +185,30 @@ fn nearby_objects(
     objects
 }
 
+/// The face `(object slot, triangle slot)` evaluated at the frame, if it meets the region.
+fn known_candidate<'s>(
+    snapshot: &'s Snapshot,
+    frame: &QueryFrame,
+    known_face: Option<(u32, u32)>,
+    frames: &mut FrameCache<'s>,
+) -> Option<Candidate> {
+    let (slot, primitive) = known_face?;
+    snapshot.slot(slot)?;
+    let object = frames.get(snapshot, slot, frame);
+    let hit = object.primitive(
+        frame,
+        EntityKind::Face,
+        primitive as usize,
+        f64::INFINITY,
+        true,
+    )?;
+    Some(Candidate {
+        hit,
+        slot,
+        primitive,
+    })
+}
+
 impl Coherence {
     /// Forgets everything.
     pub(crate) fn reset(&mut self) {
@@ -381,12 +405,15 @@ impl Coherence {
         })
     }
 
-    /// A pick through the cache: identical to [`crate::query::pick`], always.
+    /// A pick through the cache: identical to [`crate::query::pick`], always. `known_face`
+    /// (object slot, triangle slot), when given, is a face at the position (the triangle a ray
+    /// met), tried as a start of the face search like the previous winner.
     pub(crate) fn pick(
         &mut self,
         snapshot: &Snapshot,
         request: &PickRequest,
         position: DVec3,
+        known_face: Option<(u32, u32)>,
         scratch: &mut QueryScratch,
         cache_hits: &mut u64,
     ) -> Result<Option<Hit>> {
@@ -421,7 +448,13 @@ impl Coherence {
                     answered_any = true;
                     found = answer;
                 } else {
-                    let start = self.warm_start(snapshot, &frame, kind, &mut frames);
+                    let mut start = self.warm_start(snapshot, &frame, kind, &mut frames);
+                    if kind == EntityKind::Face {
+                        if let Some(c) = known_candidate(snapshot, &frame, known_face, &mut frames)
+                        {
+                            offer(&mut start, request.priority, c);
+                        }
+                    }
                     if !have_objects {
                         candidate_objects(snapshot, request, &frame, scratch);
                         have_objects = true;
@@ -470,6 +503,11 @@ impl Coherence {
                     .and_then(|w| self.warm_start(snapshot, &frame, w.kind, &mut frames))
                 {
                     offer(&mut found, request.priority, c);
+                }
+                if open[..m].contains(&EntityKind::Face) {
+                    if let Some(c) = known_candidate(snapshot, &frame, known_face, &mut frames) {
+                        offer(&mut found, request.priority, c);
+                    }
                 }
                 candidate_objects(snapshot, request, &frame, scratch);
                 let before = work(scratch);

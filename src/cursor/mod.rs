@@ -181,16 +181,34 @@ impl Cursor {
     }
 
     fn pick_unaccounted(&mut self, snapshot: &Snapshot, position: DVec3) -> Result<Option<Hit>> {
+        self.pick_near_face(snapshot, position, None)
+    }
+
+    /// A pick at `position` with a face known to lie there (the triangle a ray met), which
+    /// starts the face search.
+    fn pick_near_face(
+        &mut self,
+        snapshot: &Snapshot,
+        position: DVec3,
+        known_face: Option<(u32, u32)>,
+    ) -> Result<Option<Hit>> {
         let winner = if self.options.coherence {
             self.coherence.pick(
                 snapshot,
                 &self.request,
                 position,
+                known_face,
                 &mut self.scratch,
                 &mut self.stats.cache_hits,
             )?
         } else {
-            query::pick(snapshot, &self.request, position, &mut self.scratch)?
+            query::pick_near_face(
+                snapshot,
+                &self.request,
+                position,
+                &mut self.scratch,
+                known_face,
+            )?
         };
         let hit = self.apply_stickiness(snapshot, position, winner)?;
         self.last_hit = hit;
@@ -270,7 +288,11 @@ impl Cursor {
             &mut self.scratch.counters,
         ) {
             Some((position, surface)) => {
-                let found = self.pick_unaccounted(snapshot, position)?;
+                let found = self.pick_near_face(
+                    snapshot,
+                    position,
+                    Some((surface.slot, surface.primitive)),
+                )?;
                 query::ray::or_hit_face(snapshot, &self.request, &surface, position, found)
             }
             None => query::ray::near_ray(snapshot, &self.request, ray, &mut self.scratch.counters),
