@@ -688,6 +688,16 @@ pub(crate) fn boxes_overlap(a_min: DVec3, a_max: DVec3, b_min: DVec3, b_max: DVe
     a_min.cmple(b_max).all() && b_min.cmple(a_max).all()
 }
 
+/// Whether the whole line `origin + t·dir` (`t` of any sign; `inv_dir` = `1 / dir`) meets a
+/// box: one slab test instead of two opposite rays. NaN (0 · ∞ when the origin lies on a slab
+/// plane of a flat box) counts as inside the slab, which keeps the test conservative.
+#[inline]
+pub(crate) fn line_meets_box(origin: DVec3, inv_dir: DVec3, min: DVec3, max: DVec3) -> bool {
+    let t0 = (min - origin) * inv_dir;
+    let t1 = (max - origin) * inv_dir;
+    t0.min(t1).max_element() <= t0.max(t1).min_element()
+}
+
 /// Entry parameter of a ray into a box, or infinity when it misses within `[0, t_max]`.
 #[inline]
 pub(crate) fn ray_box_entry(

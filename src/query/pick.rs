@@ -173,14 +173,6 @@ impl<'a> ObjectFrame<'a> {
 
     /// The region in `f32` for the fast region walk ([`crate::bvh::WideTree::walk_region`]).
     pub(crate) fn region_query(&self) -> crate::bvh::RegionQuery {
-        let down = |x: f64| {
-            let f = x as f32;
-            if (f as f64) > x { f.next_down() } else { f }
-        };
-        let up = |x: f64| {
-            let f = x as f32;
-            if (f as f64) < x { f.next_up() } else { f }
-        };
         let mesh_extent = self
             .instance
             .mesh
@@ -197,18 +189,26 @@ impl<'a> ObjectFrame<'a> {
             + f32::MIN_POSITIVE;
         crate::bvh::RegionQuery {
             p,
-            lo: glam::Vec3A::new(
-                down(self.local_min.x),
-                down(self.local_min.y),
-                down(self.local_min.z),
-            ),
-            hi: glam::Vec3A::new(
-                up(self.local_max.x),
-                up(self.local_max.y),
-                up(self.local_max.z),
-            ),
+            lo: f32_down(self.local_min),
+            hi: f32_up(self.local_max),
             slack,
             scale_sq: (self.scale_sq as f32) * (1.0 - 1e-6),
+        }
+    }
+
+    /// A region walk query for the column around the line through the cursor along local axis
+    /// `axis`, `grow` wide (local units) in the other two: the walk's box test alone (every
+    /// bound is zero), for gathering what lies near that line.
+    pub(crate) fn column_query(&self, axis: usize, grow: DVec3) -> crate::bvh::RegionQuery {
+        let mut lo = self.local_position - grow - self.slack;
+        let mut hi = self.local_position + grow + self.slack;
+        lo[axis] = f64::NEG_INFINITY;
+        hi[axis] = f64::INFINITY;
+        crate::bvh::RegionQuery {
+            lo: f32_down(lo),
+            hi: f32_up(hi),
+            scale_sq: 0.0,
+            ..self.region_query()
         }
     }
 
@@ -227,6 +227,24 @@ impl<'a> ObjectFrame<'a> {
         // Normals transform by the inverse transpose, which keeps "outward" under mirrors.
         (self.instance.from_world.matrix3.transpose() * n_local).normalize_or_zero()
     }
+}
+
+/// `v` rounded down to `f32` componentwise (every component at most the `f64` one).
+fn f32_down(v: DVec3) -> glam::Vec3A {
+    let down = |x: f64| {
+        let f = x as f32;
+        if (f as f64) > x { f.next_down() } else { f }
+    };
+    glam::Vec3A::new(down(v.x), down(v.y), down(v.z))
+}
+
+/// `v` rounded up to `f32` componentwise.
+fn f32_up(v: DVec3) -> glam::Vec3A {
+    let up = |x: f64| {
+        let f = x as f32;
+        if (f as f64) < x { f.next_up() } else { f }
+    };
+    glam::Vec3A::new(up(v.x), up(v.y), up(v.z))
 }
 
 /// A candidate during traversal: enough to rank it and to build the hit afterwards.
@@ -1001,11 +1019,11 @@ pub(crate) fn nearest_primitives(
             continue;
         };
         let mut key = prune_key(horizon(out));
-        traverse(
-            tree,
+        let query = object.region_query();
+        tree.walk_region(
+            &query,
             &mut key,
             &mut scratch.counters,
-            |lo, hi| object.distance_bound(lo, hi),
             |first, count, key| {
                 for i in first..first + count {
                     let Some(hit) = object.primitive(&frame, kind, i, *key, false) else {

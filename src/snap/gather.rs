@@ -11,7 +11,7 @@ use super::candidates::Setup;
 use super::context::SnapContext;
 use super::features::MeshFeatures;
 use super::view::View;
-use crate::bvh::{TraversalCounters, boxes_overlap, ray_box_entry, traverse};
+use crate::bvh::{TraversalCounters, boxes_overlap, line_meets_box, ray_box_entry, traverse};
 use crate::error::Result;
 use crate::geom;
 use crate::query::{EntityFilter, ObjectFrame, PickRequest, QueryFrame, Ray, RegionShape};
@@ -230,8 +230,7 @@ pub(crate) fn gather(
         let o = setup.position;
         let bound = |lo: DVec3, hi: DVec3| {
             let (lo, hi) = (lo - rr, hi + rr);
-            let hit = ray_box_entry(o, n.recip(), f64::INFINITY, lo, hi).is_finite()
-                || ray_box_entry(o, (-n).recip(), f64::INFINITY, lo, hi).is_finite();
+            let hit = line_meets_box(o, n.recip(), lo, hi);
             if hit { 0.0 } else { f64::INFINITY }
         };
         let mut key = f64::INFINITY;
@@ -326,61 +325,69 @@ fn gather_object(
     let trees = &mesh.trees;
     let r = setup.gather_radius;
     let bound = |lo: DVec3, hi: DVec3| object.region_bound(lo, hi);
+    // The mesh trees take the region walk with its f32 node tests (same bounds as `bound`).
+    let region = object.region_query();
     if setup.need_vertices {
         let mut key = prune(r);
-        traverse(&trees.vertices, &mut key, counters, bound, |first, n, _| {
-            for i in first..first + n {
-                let v = trees.vertex_points[i];
-                let q = object.vertex(v);
-                if exact::vertex(q, r) {
-                    out.vertices.push(GVertex { obj, vertex: v, q });
+        trees
+            .vertices
+            .walk_region(&region, &mut key, counters, |first, n, _| {
+                for i in first..first + n {
+                    let v = trees.vertex_points[i];
+                    let q = object.vertex(v);
+                    if exact::vertex(q, r) {
+                        out.vertices.push(GVertex { obj, vertex: v, q });
+                    }
                 }
-            }
-        });
+            });
     }
     if setup.need_segments {
         let mut key = prune(r);
-        traverse(&trees.edges, &mut key, counters, bound, |first, n, _| {
-            for i in first..first + n {
-                let s = trees.edge_segments[i];
-                let (a, b) = (object.vertex(s.a), object.vertex(s.b));
-                if exact::segment(a, b, r) {
-                    out.segments.push(GSegment {
-                        obj,
-                        edge: s.edge,
-                        segment: s.segment,
-                        ia: s.a,
-                        ib: s.b,
-                        a,
-                        b,
-                    });
+        trees
+            .edges
+            .walk_region(&region, &mut key, counters, |first, n, _| {
+                for i in first..first + n {
+                    let s = trees.edge_segments[i];
+                    let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+                    if exact::segment(a, b, r) {
+                        out.segments.push(GSegment {
+                            obj,
+                            edge: s.edge,
+                            segment: s.segment,
+                            ia: s.a,
+                            ib: s.b,
+                            a,
+                            b,
+                        });
+                    }
                 }
-            }
-        });
+            });
     }
     if setup.need_faces {
         let mut key = prune(r);
-        traverse(&trees.faces, &mut key, counters, bound, |first, n, _| {
-            for i in first..first + n {
-                let c = trees.face_corners[i];
-                let (a, b, cc) = (
-                    object.vertex(c[0]),
-                    object.vertex(c[1]),
-                    object.vertex(c[2]),
-                );
-                if exact::triangle(a, b, cc, r) {
-                    let triangle = trees.face_triangles[i];
-                    out.triangles.push(GTriangle {
-                        obj,
-                        triangle,
-                        face: mesh.topology.triangle_faces[triangle as usize],
-                        a,
-                        b,
-                        c: cc,
-                    });
+        trees
+            .faces
+            .walk_region(&region, &mut key, counters, |first, n, _| {
+                for i in first..first + n {
+                    let c = trees.face_corners[i];
+                    let (a, b, cc) = (
+                        object.vertex(c[0]),
+                        object.vertex(c[1]),
+                        object.vertex(c[2]),
+                    );
+                    if exact::triangle(a, b, cc, r) {
+                        let triangle = trees.face_triangles[i];
+                        out.triangles.push(GTriangle {
+                            obj,
+                            triangle,
+                            face: mesh.topology.triangle_faces[triangle as usize],
+                            a,
+                            b,
+                            c: cc,
+                        });
+                    }
                 }
-            }
-        });
+            });
     }
     if setup.need_features {
         let mut key = prune(r);
@@ -413,37 +420,40 @@ fn gather_line(
     let m = instance.from_world.matrix3.transpose();
     let grow =
         DVec3::new(m.x_axis.length(), m.y_axis.length(), m.z_axis.length()) * r * (1.0 + 1e-9);
-    let (inv_f, inv_b) = (dir.recip(), (-dir).recip());
+    let inv = dir.recip();
     let bound = |lo: DVec3, hi: DVec3| {
         let (lo, hi) = (lo - grow, hi + grow);
-        let hit = ray_box_entry(origin, inv_f, f64::INFINITY, lo, hi).is_finite()
-            || ray_box_entry(origin, inv_b, f64::INFINITY, lo, hi).is_finite();
+        let hit = line_meets_box(origin, inv, lo, hi);
         if hit { 0.0 } else { f64::INFINITY }
     };
     let mut key = f64::INFINITY;
-    traverse(
-        &trees.edges,
-        &mut key,
-        counters,
-        bound,
-        |first, count, _| {
-            for i in first..first + count {
-                let s = trees.edge_segments[i];
-                let (a, b) = (object.vertex(s.a), object.vertex(s.b));
-                if exact::segment_near_normal_line(a, b, n, r) {
-                    out.line_segments.push(GSegment {
-                        obj,
-                        edge: s.edge,
-                        segment: s.segment,
-                        ia: s.a,
-                        ib: s.b,
-                        a,
-                        b,
-                    });
-                }
+    let leaf = |first: usize, count: usize, _: &mut f64| {
+        for i in first..first + count {
+            let s = trees.edge_segments[i];
+            let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+            if exact::segment_near_normal_line(a, b, n, r) {
+                out.line_segments.push(GSegment {
+                    obj,
+                    edge: s.edge,
+                    segment: s.segment,
+                    ia: s.a,
+                    ib: s.b,
+                    a,
+                    b,
+                });
             }
-        },
-    );
+        }
+    };
+    // A line along a local axis (the usual case: an axis-aligned working plane and an
+    // unrotated object) is a column the region walk tests in f32 lanes.
+    let along = |k: usize| dir[k] != 0.0 && (0..3).all(|j| j == k || dir[j] == 0.0);
+    match (0..3).find(|&k| along(k)) {
+        Some(axis) => {
+            let column = object.column_query(axis, grow);
+            trees.edges.walk_region(&column, &mut key, counters, leaf);
+        }
+        None => traverse(&trees.edges, &mut key, counters, bound, leaf),
+    }
 }
 
 fn gather_view(
