@@ -116,6 +116,8 @@ pub(crate) struct Coherence {
     winner: Option<Winner>,
     last_position: Option<DVec3>,
     step_estimate: Option<f64>,
+    /// Whether this pick's position is a jump away from the last one.
+    jumped: bool,
 }
 
 /// Work done so far in a query, in child-box tests; an exact primitive computation costs
@@ -128,6 +130,9 @@ fn work(scratch: &QueryScratch) -> f64 {
 /// Fixed work of measuring a zone beyond its counted tests (collecting and sorting the
 /// objects twice, setting up their frames), in the units of [`work`].
 const MEASURE_OVERHEAD: f64 = 40.0;
+
+/// A step longer than this many recent steps is a jump (a teleport, a new hand position).
+const JUMP_STEPS: f64 = 8.0;
 
 /// Longest back-off, in skipped measurements.
 const MAX_BACKOFF: u32 = 256;
@@ -329,6 +334,9 @@ impl Coherence {
         scratch: &mut QueryScratch,
     ) -> bool {
         let index = kind_index(kind);
+        if self.jumped {
+            return false;
+        }
         if self.backoff[index] > 0 {
             self.backoff[index] -= 1;
             return false;
@@ -425,10 +433,17 @@ impl Coherence {
             self.scene = Some(snapshot.scene_serial());
         }
         let h = request.pick_distance;
+        self.jumped = false;
         if let Some(last) = self.last_position {
             let step = last.distance(position).max(h * 1e-3);
             let estimate = self.step_estimate.unwrap_or(step);
-            self.step_estimate = Some(0.7 * estimate + 0.3 * step);
+            // A teleport (a step far beyond the recent ones) gets a fresh pick and no zone
+            // measurement: the cursor may jump again, and a measurement costs more than a
+            // pick. The next coherent step measures.
+            self.jumped = self.step_estimate.is_some() && step > JUMP_STEPS * estimate;
+            if !self.jumped {
+                self.step_estimate = Some(0.7 * estimate + 0.3 * step);
+            }
         }
         self.last_position = Some(position);
 
