@@ -451,74 +451,42 @@ impl WideTree {
         q: &RegionQuery,
         best: &mut f64,
         counters: &mut TraversalCounters,
-        mut leaf: L,
+        leaf: L,
     ) where
         L: FnMut(usize, usize, &mut f64),
     {
         if self.nodes.is_empty() {
             return;
         }
-        counters.nodes_visited += 1;
         let root_bound = region_bound(q, self.bounds.min, self.bounds.max);
-        if root_bound == f64::INFINITY || root_bound > *best {
-            return;
-        }
-        const LEAF: u32 = 1 << 31;
-        let mut stack = WideStack::new();
-        stack.push((0, 0, root_bound));
-        let mut children: [(f64, u32, u32); 8] = [(0.0, 0, 0); 8];
-        while let Some((id, count, entry_bound)) = stack.pop() {
-            if entry_bound > *best {
-                continue;
-            }
-            if id & LEAF != 0 {
-                counters.exact_tests += count as u64;
-                leaf((id & !LEAF) as usize, count as usize, best);
-                continue;
-            }
-            let node = &self.nodes[id as usize];
-            let bounds = region_bounds8(node, q);
-            counters.nodes_visited += u64::from(child_count(node));
-            let mut n = 0;
-            for (c, &b) in bounds.iter().enumerate() {
-                // Empty children and children off the region carry an infinite bound.
-                if b == f32::INFINITY {
-                    continue;
-                }
-                let b = b as f64 * (1.0 - 1e-5);
-                if b > *best {
-                    continue;
-                }
-                let (id, count) = if node.is_leaf(c) {
-                    let (start, count) = node.child_primitives(c);
-                    (start | LEAF, count)
-                } else {
-                    (node.child_node_index(c), 0)
-                };
-                // Insertion sort, farthest first, so the nearest child is pushed last.
-                let mut k = n;
-                while k > 0 && children[k - 1].0 < b {
-                    children[k] = children[k - 1];
-                    k -= 1;
-                }
-                children[k] = (b, id, count);
-                n += 1;
-            }
-            for &(b, id, count) in &children[..n] {
-                stack.push((id, count, b));
-            }
-        }
+        self.walk_nodes(
+            root_bound,
+            best,
+            counters,
+            |node| {
+                region_bounds8(node, q).map(|b| {
+                    if b == f32::INFINITY {
+                        f64::INFINITY
+                    } else {
+                        // f32 rounding of the three products and two sums is far below 1e-5.
+                        b as f64 * (1.0 - 1e-5)
+                    }
+                })
+            },
+            leaf,
+        );
     }
 
-    /// The wide best-first walk, with child boxes in mesh-local `f32` as decoded from the
-    /// quantized nodes (rounded outwards by obvhs, so they contain the exact boxes).
+    /// The wide best-first walk with a bound per child box, the boxes in mesh-local `f32` as
+    /// decoded from the quantized nodes (rounded outwards by obvhs, so they contain the exact
+    /// boxes).
     #[inline]
     fn walk_boxes<B, L>(
         &self,
         best: &mut f64,
         counters: &mut TraversalCounters,
         mut bound: B,
-        mut leaf: L,
+        leaf: L,
     ) where
         B: FnMut(Vec3A, Vec3A) -> f64,
         L: FnMut(usize, usize, &mut f64),
@@ -526,8 +494,43 @@ impl WideTree {
         if self.nodes.is_empty() {
             return;
         }
-        counters.nodes_visited += 1;
         let root_bound = bound(self.bounds.min, self.bounds.max);
+        self.walk_nodes(
+            root_bound,
+            best,
+            counters,
+            |node| {
+                let extent = node.compute_extent();
+                let origin: Vec3A = node.p.into();
+                let mut bounds = [f64::INFINITY; 8];
+                for (c, b) in bounds.iter_mut().enumerate() {
+                    if !node.is_child_empty(c) {
+                        let local = node.local_child_aabb(c);
+                        *b = bound(local.min * extent + origin, local.max * extent + origin);
+                    }
+                }
+                bounds
+            },
+            leaf,
+        );
+    }
+
+    /// The best-first walk shared by the two above: `node_bounds` gives each child's bound
+    /// (infinity culls it, and empty children must get infinity); children are visited
+    /// nearest first and skipped once their bound exceeds `*best`.
+    #[inline(always)]
+    fn walk_nodes<N, L>(
+        &self,
+        root_bound: f64,
+        best: &mut f64,
+        counters: &mut TraversalCounters,
+        mut node_bounds: N,
+        mut leaf: L,
+    ) where
+        N: FnMut(&CwBvhNode) -> [f64; 8],
+        L: FnMut(usize, usize, &mut f64),
+    {
+        counters.nodes_visited += 1;
         if root_bound == f64::INFINITY || root_bound > *best {
             return;
         }
@@ -546,16 +549,9 @@ impl WideTree {
                 continue;
             }
             let node = &self.nodes[id as usize];
-            let extent = node.compute_extent();
-            let origin: Vec3A = node.p.into();
+            counters.nodes_visited += u64::from(child_count(node));
             let mut n = 0;
-            for c in 0..8 {
-                if node.is_child_empty(c) {
-                    continue;
-                }
-                counters.nodes_visited += 1;
-                let local = node.local_child_aabb(c);
-                let b = bound(local.min * extent + origin, local.max * extent + origin);
+            for (c, &b) in node_bounds(node).iter().enumerate() {
                 if b == f64::INFINITY || b > *best {
                     continue;
                 }

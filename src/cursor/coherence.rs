@@ -41,7 +41,8 @@ use crate::geom;
 use crate::query::{
     Candidate, EntityKind, FrameCache, Hit, NearPrimitive, NearestQuery, PickRequest, QueryFrame,
     QueryScratch, RegionShape, best_of_kinds_from, candidate_objects, check_position, compare_hits,
-    finish, inside_objects, interior_hit, kind_passes, nearest_primitives, offer, prune_key,
+    face_candidate, finish, inside_objects, interior_hit, kind_passes, nearest_primitives, offer,
+    prune_key,
 };
 use crate::scene::{ObjectId, Snapshot};
 
@@ -188,30 +189,6 @@ fn nearby_objects(
         .collect();
     objects.sort_unstable_by_key(|o| o.slot);
     objects
-}
-
-/// The face `(object slot, triangle slot)` evaluated at the frame, if it meets the region.
-fn known_candidate<'s>(
-    snapshot: &'s Snapshot,
-    frame: &QueryFrame,
-    known_face: Option<(u32, u32)>,
-    frames: &mut FrameCache<'s>,
-) -> Option<Candidate> {
-    let (slot, primitive) = known_face?;
-    snapshot.slot(slot)?;
-    let object = frames.get(snapshot, slot, frame);
-    let hit = object.primitive(
-        frame,
-        EntityKind::Face,
-        primitive as usize,
-        f64::INFINITY,
-        true,
-    )?;
-    Some(Candidate {
-        hit,
-        slot,
-        primitive,
-    })
 }
 
 impl Coherence {
@@ -465,8 +442,7 @@ impl Coherence {
                 } else {
                     let mut start = self.warm_start(snapshot, &frame, kind, &mut frames);
                     if kind == EntityKind::Face {
-                        if let Some(c) = known_candidate(snapshot, &frame, known_face, &mut frames)
-                        {
+                        if let Some(c) = face_candidate(snapshot, &frame, known_face, &mut frames) {
                             offer(&mut start, request.priority, c);
                         }
                     }
@@ -520,7 +496,7 @@ impl Coherence {
                     offer(&mut found, request.priority, c);
                 }
                 if open[..m].contains(&EntityKind::Face) {
-                    if let Some(c) = known_candidate(snapshot, &frame, known_face, &mut frames) {
+                    if let Some(c) = face_candidate(snapshot, &frame, known_face, &mut frames) {
                         offer(&mut found, request.priority, c);
                     }
                 }

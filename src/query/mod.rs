@@ -19,8 +19,9 @@ use crate::scene::{MeshId, ObjectId};
 
 pub(crate) use pick::{
     Candidate, FrameCache, NearPrimitive, NearestQuery, ObjectFrame, QueryFrame,
-    best_of_kinds_from, candidate_objects, clearance, finish, inside_directions, inside_objects,
-    interior_hit, kind_passes, nearest_primitives, offer, pick_near_face, prune_key,
+    best_of_kinds_from, candidate_objects, clearance, face_candidate, finish, inside_directions,
+    inside_objects, interior_hit, kind_passes, nearest_primitives, offer, pick_near_face,
+    prune_key,
 };
 pub use pick::{QueryScratch, pick, pick_all};
 pub use ray::pick_ray;

@@ -588,6 +588,31 @@ pub(crate) fn finish(snapshot: &Snapshot, frame: &QueryFrame, candidate: Candida
     hit
 }
 
+/// The face `(object slot, triangle slot)` evaluated at the frame, if it is given, live and
+/// meets the region: a warm start for face searches (the triangle a ray met).
+pub(crate) fn face_candidate<'s>(
+    snapshot: &'s Snapshot,
+    frame: &QueryFrame,
+    known_face: Option<(u32, u32)>,
+    frames: &mut FrameCache<'s>,
+) -> Option<Candidate> {
+    let (slot, primitive) = known_face?;
+    snapshot.slot(slot)?;
+    let object = frames.get(snapshot, slot, frame);
+    let hit = object.primitive(
+        frame,
+        EntityKind::Face,
+        primitive as usize,
+        f64::INFINITY,
+        true,
+    )?;
+    Some(Candidate {
+        hit,
+        slot,
+        primitive,
+    })
+}
+
 /// Picks around `position` (world space): the winning entity under the request's priority,
 /// or `None` when nothing of the allowed kinds meets the region (and the cursor is not inside
 /// a closed object, when [`EntityFilter::INTERIOR`] is allowed).
@@ -622,22 +647,8 @@ pub(crate) fn pick_near_face<'s>(
     }
     let (kinds, n, one_kind_at_a_time) = kind_passes(request);
     let mut frames = FrameCache::new();
-    let face_start = |frames: &mut FrameCache<'s>| {
-        let (slot, primitive) = known_face?;
-        let object = frames.get(snapshot, slot, &frame);
-        let hit = object.primitive(
-            &frame,
-            EntityKind::Face,
-            primitive as usize,
-            f64::INFINITY,
-            true,
-        )?;
-        Some(Candidate {
-            hit,
-            slot,
-            primitive,
-        })
-    };
+    let face_start =
+        |frames: &mut FrameCache<'s>| face_candidate(snapshot, &frame, known_face, frames);
     let found = if one_kind_at_a_time {
         kinds[..n].iter().find_map(|&kind| {
             let start = if kind == EntityKind::Face {

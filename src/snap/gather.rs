@@ -172,6 +172,31 @@ fn prune(radius: f64) -> f64 {
     radius * radius * (1.0 + 1e-9) + f64::MIN_POSITIVE
 }
 
+/// Slots of the needed objects whose world boxes pass `meets` (a conservative box test), found
+/// through the object tree with the same test on its nodes.
+fn objects_meeting(
+    snapshot: &Snapshot,
+    setup: &Setup,
+    counters: &mut TraversalCounters,
+    meets: impl Fn(DVec3, DVec3) -> bool,
+) -> Vec<u32> {
+    let tree = &snapshot.tree;
+    let bound = |lo: DVec3, hi: DVec3| if meets(lo, hi) { 0.0 } else { f64::INFINITY };
+    let mut slots = Vec::new();
+    let mut key = f64::INFINITY;
+    traverse(&tree.tree, &mut key, counters, bound, |first, count, _| {
+        for &slot in &tree.slots[first..first + count] {
+            let Some(instance) = snapshot.slot(slot) else {
+                continue;
+            };
+            if object_needed(instance, setup) && meets(instance.world_min, instance.world_max) {
+                slots.push(slot);
+            }
+        }
+    });
+    slots
+}
+
 /// Accelerated gathering.
 /// With `skip_ball` (the snap neutral zone holds), the search around the cursor (vertices,
 /// segments, triangles, features, special points) is skipped: it would find nothing.
@@ -224,55 +249,24 @@ pub(crate) fn gather(
             },
         );
     }
-    let mut line_slots: Vec<u32> = Vec::new();
-    if let Some(n) = setup.line_normal() {
-        let rr = setup.radius;
-        let o = setup.position;
-        let bound = |lo: DVec3, hi: DVec3| {
-            let (lo, hi) = (lo - rr, hi + rr);
-            let hit = line_meets_box(o, n.recip(), lo, hi);
-            if hit { 0.0 } else { f64::INFINITY }
-        };
-        let mut key = f64::INFINITY;
-        traverse(&tree.tree, &mut key, counters, bound, |first, count, _| {
-            for i in first..first + count {
-                let slot = tree.slots[i];
-                let Some(instance) = snapshot.slot(slot) else {
-                    continue;
-                };
-                if object_needed(instance, setup)
-                    && bound(instance.world_min, instance.world_max) == 0.0
-                {
-                    line_slots.push(slot);
-                }
-            }
-        });
-    }
-    let mut view_slots: Vec<u32> = Vec::new();
-    if let Some(view) = &setup.view {
-        let mm = view.object_matrix(&glam::DAffine3::IDENTITY);
-        let bound = |lo: DVec3, hi: DVec3| {
-            if view.box_near(&mm, lo, hi) {
-                0.0
-            } else {
-                f64::INFINITY
-            }
-        };
-        let mut key = f64::INFINITY;
-        traverse(&tree.tree, &mut key, counters, bound, |first, count, _| {
-            for i in first..first + count {
-                let slot = tree.slots[i];
-                let Some(instance) = snapshot.slot(slot) else {
-                    continue;
-                };
-                if object_needed(instance, setup)
-                    && bound(instance.world_min, instance.world_max) == 0.0
-                {
-                    view_slots.push(slot);
-                }
-            }
-        });
-    }
+    let mut line_slots: Vec<u32> = match setup.line_normal() {
+        Some(n) => {
+            let (rr, o, inv) = (setup.radius, setup.position, n.recip());
+            objects_meeting(snapshot, setup, counters, |lo, hi| {
+                line_meets_box(o, inv, lo - rr, hi + rr)
+            })
+        }
+        None => Vec::new(),
+    };
+    let mut view_slots: Vec<u32> = match &setup.view {
+        Some(view) => {
+            let mm = view.object_matrix(&glam::DAffine3::IDENTITY);
+            objects_meeting(snapshot, setup, counters, |lo, hi| {
+                view.box_near(&mm, lo, hi)
+            })
+        }
+        None => Vec::new(),
+    };
     let mut all: Vec<u32> = slots
         .iter()
         .chain(line_slots.iter())
