@@ -441,6 +441,80 @@ fn child_count(node: &CwBvhNode) -> u32 {
     (any & 0x0101_0101_0101_0101).count_ones()
 }
 
+/// A ray in a mesh's local frame, in `f32`, for [`WideTree::walk_ray`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RayQuery {
+    origin: Vec3A,
+    inv_dir: Vec3A,
+    /// Axes along which the direction is zero: the slab test there is "origin inside".
+    parallel: [bool; 3],
+    t_max: f32,
+    /// Added to every node box: covers the rounding of the origin and of the box planes.
+    slack: f32,
+}
+
+impl RayQuery {
+    /// The ray `origin + t·dir`, `t ∈ [0, t_max]`, in a local frame whose coordinates are at
+    /// most `extent` in magnitude.
+    pub(crate) fn new(origin: DVec3, dir: DVec3, t_max: f64, extent: f64) -> Self {
+        let o = origin.as_vec3a();
+        let inv = dir.recip().as_vec3a();
+        Self {
+            origin: o,
+            inv_dir: inv,
+            parallel: [dir.x == 0.0, dir.y == 0.0, dir.z == 0.0],
+            t_max: if t_max.is_finite() {
+                (t_max as f32).max(0.0) * (1.0 + 4.0 * f32::EPSILON) + f32::MIN_POSITIVE
+            } else {
+                f32::INFINITY
+            },
+            slack: 1e-6 * (o.abs().max_element() + extent as f32) + f32::MIN_POSITIVE,
+        }
+    }
+}
+
+/// Entry parameters of a ray into a node's eight child boxes, rounded down (far parameters
+/// rounded up) by four `f32` epsilons, so a child the exact ray meets is never missed;
+/// infinity for empty children and children the ray misses.
+#[inline(always)]
+fn ray_entries8(node: &CwBvhNode, q: &RayQuery) -> [f32; 8] {
+    let extent = node.compute_extent();
+    let s = q.slack;
+    let mut near = [0f32; 8];
+    let mut far = [q.t_max; 8];
+    let mut inside = [true; 8];
+    let axes = [
+        (&node.child_min_x, &node.child_max_x, node.p.x, extent.x),
+        (&node.child_min_y, &node.child_max_y, node.p.y, extent.y),
+        (&node.child_min_z, &node.child_max_z, node.p.z, extent.z),
+    ];
+    for (a, (q_lo, q_hi, origin, scale)) in axes.into_iter().enumerate() {
+        let (o, inv) = (q.origin[a], q.inv_dir[a]);
+        for c in 0..8 {
+            let lo = origin + scale * q_lo[c] as f32 - s;
+            let hi = origin + scale * q_hi[c] as f32 + s;
+            if q.parallel[a] {
+                inside[c] &= (lo <= o) & (o <= hi);
+            } else {
+                let (t0, t1) = ((lo - o) * inv, (hi - o) * inv);
+                let (t_in, t_out) = if t0 < t1 { (t0, t1) } else { (t1, t0) };
+                near[c] = larger(near[c], t_in);
+                far[c] = if t_out < far[c] { t_out } else { far[c] };
+            }
+        }
+    }
+    let margin = 4.0 * f32::EPSILON;
+    let mut out = [f32::INFINITY; 8];
+    for c in 0..8 {
+        let t_near = near[c] - near[c].abs() * margin;
+        let t_far = far[c] + far[c].abs() * margin;
+        if inside[c] && node.child_meta[c] != 0 && t_near <= t_far {
+            out[c] = larger(t_near, 0.0);
+        }
+    }
+    out
+}
+
 impl WideTree {
     /// The traversal of [`traverse`] for the common case of a pick region, with the node tests
     /// (region overlap and box distance) of all eight children of a node at once, in `f32`
@@ -473,6 +547,44 @@ impl WideTree {
                     }
                 })
             },
+            leaf,
+        );
+    }
+
+    /// The traversal of [`traverse`] for a ray: children ordered and pruned by their entry
+    /// parameter, all eight tested at once in `f32` lanes (conservatively rounded).
+    #[inline]
+    pub(crate) fn walk_ray<L>(
+        &self,
+        q: &RayQuery,
+        best: &mut f64,
+        counters: &mut TraversalCounters,
+        leaf: L,
+    ) where
+        L: FnMut(usize, usize, &mut f64),
+    {
+        if self.nodes.is_empty() {
+            return;
+        }
+        let origin: DVec3 = q.origin.as_dvec3();
+        let root = ray_box_entry(
+            origin,
+            q.inv_dir.as_dvec3(),
+            f64::INFINITY,
+            (self.bounds.min - Vec3A::splat(q.slack)).as_dvec3(),
+            (self.bounds.max + Vec3A::splat(q.slack)).as_dvec3(),
+        );
+        // The root box test in f64 from the f32 ray: widened like the children's.
+        let root_bound = if root.is_finite() {
+            (root * (1.0 - 4.0 * f32::EPSILON as f64)).max(0.0)
+        } else {
+            f64::INFINITY
+        };
+        self.walk_nodes(
+            root_bound,
+            best,
+            counters,
+            |node| ray_entries8(node, q).map(|t| t as f64),
             leaf,
         );
     }

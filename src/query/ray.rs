@@ -6,7 +6,7 @@ use glam::{DAffine3, DVec3};
 
 use super::pick::{QueryScratch, pick_near_face};
 use super::{EntityKind, Hit, NO_INDEX, PickRequest, Priority, Ray, compare_hits};
-use crate::bvh::{TraversalCounters, ray_box_entry, traverse};
+use crate::bvh::{RayQuery, TraversalCounters, ray_box_entry, traverse};
 use crate::error::Result;
 use crate::geom;
 use crate::scene::{ObjectInstance, Snapshot};
@@ -88,17 +88,20 @@ pub(crate) fn object_surface_hit(
 ) -> Option<(f64, u32)> {
     let local_origin = instance.from_world.matrix3 * (origin - instance.to_world.translation);
     let local_dir = instance.from_world.transform_vector3(dir);
-    let inv = local_dir.recip();
     let mesh = &instance.mesh;
     let trees = &mesh.trees;
+    let extent = mesh
+        .bounds
+        .min
+        .abs()
+        .max(mesh.bounds.max.abs())
+        .max_element() as f64;
+    let query = RayQuery::new(local_origin, local_dir, t_max, extent);
     let mut best_t = t_max;
     let mut best: Option<(f64, u32)> = None;
-    traverse(
-        &trees.faces,
-        &mut best_t,
-        counters,
-        |lo, hi| ray_box_entry(local_origin, inv, t_max, lo, hi),
-        |first, count, best_t| {
+    trees
+        .faces
+        .walk_ray(&query, &mut best_t, counters, |first, count, best_t| {
             for i in first..first + count {
                 let c = trees.face_corners[i];
                 let p = |k: u32| mesh.positions[k as usize].as_dvec3();
@@ -125,8 +128,7 @@ pub(crate) fn object_surface_hit(
                     }
                 }
             }
-        },
-    );
+        });
     best
 }
 
