@@ -104,8 +104,8 @@ pub(crate) struct Coherence {
     /// measuring it would only add work.
     backoff: [u32; 3],
     backoff_len: [u32; 3],
-    /// Zones to re-measure at the next pick (their answers have become dearer than searches).
-    recentre: [bool; 3],
+    /// The objects of a zone's ball while it is checked (see `nearby_objects`).
+    ball_objects: Vec<(f64, u32)>,
     /// Lists of dropped zones, reused so that measuring does not allocate.
     spare: Vec<Vec<NearPrimitive>>,
     /// Bumped whenever the face zone changes; the inside set below is valid for one stamp.
@@ -161,23 +161,25 @@ fn zone_slack(zone: &NeutralZone, position: DVec3) -> f64 {
 }
 
 /// The objects whose boxes meet the ball, by slot. Leaves the candidate objects in `scratch`
-/// as they were: a pick may validate a zone between collecting them and searching them.
+/// as they were (a pick may validate a zone between collecting them and searching them): the
+/// ball's are collected in `spare`, a buffer kept for this.
 fn nearby_objects(
     snapshot: &Snapshot,
     request: &PickRequest,
     centre: DVec3,
     radius: f64,
     scratch: &mut QueryScratch,
+    spare: &mut Vec<(f64, u32)>,
 ) -> Vec<NearbyObject> {
     let ball = PickRequest {
         shape: RegionShape::Sphere,
         pick_distance: radius,
         ..*request
     };
-    let pick_objects = std::mem::take(&mut scratch.objects);
+    std::mem::swap(&mut scratch.objects, spare);
     candidate_objects(snapshot, &ball, &QueryFrame::new(&ball, centre), scratch);
-    let ball_objects = std::mem::replace(&mut scratch.objects, pick_objects);
-    let mut objects: Vec<NearbyObject> = ball_objects
+    std::mem::swap(&mut scratch.objects, spare);
+    let mut objects: Vec<NearbyObject> = spare
         .iter()
         .filter_map(|&(_, slot)| {
             snapshot.slot(slot).map(|o| NearbyObject {
@@ -211,10 +213,6 @@ impl Coherence {
     ) -> Option<Option<Candidate>> {
         let index = kind_index(kind);
         let position = frame.position;
-        if std::mem::take(&mut self.recentre[index]) {
-            self.drop_zone(index);
-            return None;
-        }
         let zone = self.zones[index].as_ref()?;
         let moved = zone.centre.distance(position);
         let slack = zone_slack(zone, position);
@@ -222,8 +220,14 @@ impl Coherence {
         let inside = moved + r + slack < zone.clearance;
         let valid = inside
             && (zone.commit == snapshot.commit_number()
-                || nearby_objects(snapshot, request, zone.centre, zone.clearance, scratch)
-                    == zone.objects);
+                || nearby_objects(
+                    snapshot,
+                    request,
+                    zone.centre,
+                    zone.clearance,
+                    scratch,
+                    &mut self.ball_objects,
+                ) == zone.objects);
         if !valid {
             self.drop_zone(index);
             return None;
@@ -270,9 +274,10 @@ impl Coherence {
         let answer_work = work(scratch) - before;
         self.zone_saved[index] += self.search_work[index] - answer_work;
         // The bounds `d − moved` weaken as the cursor moves away from the centre; once an
-        // answer costs more than a search would, the zone is re-measured where the cursor is.
+        // answer costs more than a search would, the zone goes (this answer still stands) and
+        // the next pick searches and re-measures where the cursor is.
         if self.search_work[index] > 0.0 && answer_work > self.search_work[index] {
-            self.recentre[index] = true;
+            self.drop_zone(index);
         }
         Some(best)
     }
@@ -332,7 +337,6 @@ impl Coherence {
         };
         let clearance = nearest_primitives(snapshot, request, &query, scratch, &mut near);
         self.zone_saved[index] = 0.0;
-        self.recentre[index] = false;
         if index == 2 {
             self.face_zone_stamp += 1;
         }
@@ -342,7 +346,14 @@ impl Coherence {
                 centre: position,
                 clearance,
                 near,
-                objects: nearby_objects(snapshot, request, position, clearance, scratch),
+                objects: nearby_objects(
+                    snapshot,
+                    request,
+                    position,
+                    clearance,
+                    scratch,
+                    &mut self.ball_objects,
+                ),
                 commit: snapshot.commit_number(),
                 cost: 0.0,
             });

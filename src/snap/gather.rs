@@ -363,23 +363,7 @@ fn gather_object(
             .faces
             .walk_region(&region, &mut key, counters, |first, n, _| {
                 for i in first..first + n {
-                    let c = trees.face_corners[i];
-                    let (a, b, cc) = (
-                        object.vertex(c[0]),
-                        object.vertex(c[1]),
-                        object.vertex(c[2]),
-                    );
-                    if exact::triangle(a, b, cc, r) {
-                        let triangle = trees.face_triangles[i];
-                        out.triangles.push(GTriangle {
-                            obj,
-                            triangle,
-                            face: mesh.topology.triangle_faces[triangle as usize],
-                            a,
-                            b,
-                            c: cc,
-                        });
-                    }
+                    gather_triangle(object, obj, i, r, out);
                 }
             });
     }
@@ -392,6 +376,29 @@ fn gather_object(
                     feature: i as u32,
                 });
             }
+        });
+    }
+}
+
+/// Triangle slot `i` of the object's face tree, if it lies within `r` of the cursor.
+fn gather_triangle(object: &ObjectFrame<'_>, obj: u32, i: usize, r: f64, out: &mut Gathered) {
+    let mesh = &object.instance.mesh;
+    let trees = &mesh.trees;
+    let c = trees.face_corners[i];
+    let (a, b, cc) = (
+        object.vertex(c[0]),
+        object.vertex(c[1]),
+        object.vertex(c[2]),
+    );
+    if exact::triangle(a, b, cc, r) {
+        let triangle = trees.face_triangles[i];
+        out.triangles.push(GTriangle {
+            obj,
+            triangle,
+            face: mesh.topology.triangle_faces[triangle as usize],
+            a,
+            b,
+            c: cc,
         });
     }
 }
@@ -610,24 +617,8 @@ pub(crate) fn gather_brute_force(
                 }
             }
             if setup.need_faces {
-                let trees = &mesh.trees;
-                for (i, c) in trees.face_corners.iter().enumerate() {
-                    let (a, b, cc) = (
-                        object.vertex(c[0]),
-                        object.vertex(c[1]),
-                        object.vertex(c[2]),
-                    );
-                    if exact::triangle(a, b, cc, r) {
-                        let triangle = trees.face_triangles[i];
-                        out.triangles.push(GTriangle {
-                            obj,
-                            triangle,
-                            face: topology.triangle_faces[triangle as usize],
-                            a,
-                            b,
-                            c: cc,
-                        });
-                    }
+                for i in 0..mesh.trees.face_corners.len() {
+                    gather_triangle(&object, obj, i, r, out);
                 }
             }
             if setup.need_features {

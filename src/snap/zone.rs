@@ -229,12 +229,7 @@ fn clearance(
     counters: &mut TraversalCounters,
 ) -> f64 {
     let p = setup.position;
-    let request = PickRequest {
-        shape: RegionShape::Sphere,
-        pick_distance: cap,
-        object_mask: setup.desc.object_mask,
-        ..PickRequest::default()
-    };
+    let request = ball_request(setup, cap);
     let mut scratch = QueryScratch::default();
     let mut d = cap;
     for (on, kind) in [
@@ -293,6 +288,16 @@ fn feature_distance(features: &super::features::MeshFeatures, i: usize, p: DVec3
     d
 }
 
+/// A ball of radius `cap` around the snap position, seeing the objects the snap sees.
+fn ball_request(setup: &Setup, cap: f64) -> PickRequest {
+    PickRequest {
+        shape: RegionShape::Sphere,
+        pick_distance: cap,
+        object_mask: setup.desc.object_mask,
+        ..PickRequest::default()
+    }
+}
+
 /// The nearest snap feature, as a lower bound of the world distance (local distance times the
 /// object's smallest scale).
 fn feature_clearance(
@@ -303,12 +308,7 @@ fn feature_clearance(
     counters: &mut TraversalCounters,
 ) -> f64 {
     let p = setup.position;
-    let request = PickRequest {
-        shape: RegionShape::Sphere,
-        pick_distance: cap,
-        object_mask: setup.desc.object_mask,
-        ..PickRequest::default()
-    };
+    let request = ball_request(setup, cap);
     let frame = QueryFrame::new(&request, p);
     let tree = &snapshot.tree;
     let mut slots = Vec::new();
