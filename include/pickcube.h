@@ -789,7 +789,7 @@ typedef struct PickcubeHit {
   struct PickcubeVec3d normal;
   /**
    * Euclidean distance from the cursor to `point`. For a ray pick that met no surface, the
-   * distance from the ray.
+   * distance from the ray; for `pickcube_cursor_raycast()`, the distance along the ray.
    */
   double distance;
   /**
@@ -1590,6 +1590,33 @@ PickcubeStatus pickcube_cursor_pick_ray(PickcubeCursor *cursor,
                                         const PickcubeScene *scene,
                                         const struct PickcubeRay *ray,
                                         struct PickcubeHit *out);
+
+/**
+ * Raycast: the first surface the ray meets among the objects the cursor's `object_mask`
+ * lets through, with no pick region around it (the cheapest ray query; it is what places a
+ * pick cube where a camera ray meets a surface). A hit is written as a
+ * `PICKCUBE_ENTITY_FACE` hit: `point` on the triangle, `normal` the triangle's unit normal
+ * (oriented by its winding), `triangle` the input triangle, `element` its face, and
+ * `distance` the distance **along the ray** from its origin (world units, at most
+ * `max_distance`). Ties go to the lower object id, then the lower triangle index. No hit is
+ * `PICKCUBE_OK` with `out->kind == PICKCUBE_ENTITY_NONE`. The cursor's filter, shape and pick
+ * distance are not used; the call counts as a pick in `pickcube_cursor_stats()` and leaves
+ * the cursor's cache and hysteresis state alone.
+ *
+ * Threading as `pickcube_cursor_pick()`. Never allocates.
+ *
+ * Returns `PICKCUBE_OK`, or (`*out` not written) `PICKCUBE_ERROR_NULL_ARGUMENT` (`cursor`,
+ * `scene`, `ray` or `out`), `PICKCUBE_ERROR_INVALID_ARGUMENT` (non-finite origin, zero or
+ * non-finite direction, `max_distance` NaN or `<= 0`; use `INFINITY` for no limit),
+ * `PICKCUBE_ERROR_INVALID_HANDLE`, `PICKCUBE_ERROR_BUSY`.
+ *
+ * # Safety
+ * `cursor` and `scene` must be NULL or live; `ray` NULL or readable; `out` NULL or writable.
+ */
+PickcubeStatus pickcube_cursor_raycast(PickcubeCursor *cursor,
+                                       const PickcubeScene *scene,
+                                       const struct PickcubeRay *ray,
+                                       struct PickcubeHit *out);
 
 /**
  * Every entity of the allowed kinds that meets the cursor's region around `position`, one

@@ -208,19 +208,33 @@ fn inside_brute_force(instance: &ObjectInstance, local: DVec3) -> bool {
     votes >= 2
 }
 
-/// Ray pick, brute force: the first surface hit over every triangle, then [`pick`] there;
-/// or the vertices and edges within the pick distance of the ray when no surface is hit.
+/// Brute-force [`crate::query::raycast`]: every triangle of every visible object.
 ///
 /// # Errors
-/// As [`crate::query::pick_ray`].
-pub fn pick_ray(snapshot: &Snapshot, request: &PickRequest, ray: &Ray) -> Result<Option<Hit>> {
+/// As the accelerated raycast.
+pub fn raycast(snapshot: &Snapshot, ray: &Ray, object_mask: u32) -> Result<Option<Hit>> {
     ray.validate()?;
-    request.validate()?;
+    let dir = ray.direction.normalize();
+    Ok(first_hit(snapshot, ray, object_mask).map(|(t, id, slot)| {
+        let instance = snapshot.object(id).expect("hit object is live");
+        let mut hit = face_hit_at(instance, slot, ray.origin + dir * t);
+        hit.distance = t;
+        hit
+    }))
+}
+
+/// The first triangle along a validated ray: `(t, object, face-tree slot)`, ties to the lower
+/// object id, then the lower triangle index.
+fn first_hit(
+    snapshot: &Snapshot,
+    ray: &Ray,
+    object_mask: u32,
+) -> Option<(f64, crate::scene::ObjectId, usize)> {
     let dir = ray.direction.normalize();
     let t_max = ray.max_distance;
     let mut best: Option<(f64, crate::scene::ObjectId, u32, usize)> = None;
     for instance in snapshot.objects() {
-        if instance.mask() & request.object_mask == 0 {
+        if instance.mask() & object_mask == 0 {
             continue;
         }
         let local_origin =
@@ -247,24 +261,42 @@ pub fn pick_ray(snapshot: &Snapshot, request: &PickRequest, ray: &Ray) -> Result
             }
         }
     }
-    if let Some((t, id, _, slot)) = best {
+    best.map(|(t, id, _, slot)| (t, id, slot))
+}
+
+/// The face hit (distance 0) of face-tree slot `slot` at `position`.
+fn face_hit_at(instance: &ObjectInstance, slot: usize, position: DVec3) -> Hit {
+    let triangle = instance.mesh.trees.face_triangles[slot];
+    let face = instance.mesh.topology.triangle_faces[triangle as usize];
+    let mut hit = base_hit(
+        instance,
+        EntityKind::Face,
+        face,
+        triangle,
+        0.0,
+        -1.0,
+        position,
+    );
+    hit.normal = face_normal(instance, instance.mesh.trees.face_corners[slot]);
+    hit
+}
+
+/// Ray pick, brute force: the first surface hit over every triangle, then [`pick`] there;
+/// or the vertices and edges within the pick distance of the ray when no surface is hit.
+///
+/// # Errors
+/// As [`crate::query::pick_ray`].
+pub fn pick_ray(snapshot: &Snapshot, request: &PickRequest, ray: &Ray) -> Result<Option<Hit>> {
+    ray.validate()?;
+    request.validate()?;
+    let dir = ray.direction.normalize();
+    let t_max = ray.max_distance;
+    if let Some((t, id, slot)) = first_hit(snapshot, ray, request.object_mask) {
         let position = ray.origin + dir * t;
         let found = pick(snapshot, request, position)?;
         if found.is_none() && request.filter.contains(EntityKind::Face) {
             let instance = snapshot.object(id).expect("hit object is live");
-            let triangle = instance.mesh.trees.face_triangles[slot];
-            let face = instance.mesh.topology.triangle_faces[triangle as usize];
-            let mut hit = base_hit(
-                instance,
-                EntityKind::Face,
-                face,
-                triangle,
-                0.0,
-                -1.0,
-                position,
-            );
-            hit.normal = face_normal(instance, instance.mesh.trees.face_corners[slot]);
-            return Ok(Some(hit));
+            return Ok(Some(face_hit_at(instance, slot, position)));
         }
         return Ok(found);
     }

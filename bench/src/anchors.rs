@@ -454,6 +454,38 @@ impl System for PickcubeFresh<'_> {
     }
 }
 
+/// `query::raycast`: the first surface hit alone, the same question as Embree's
+/// `rtcIntersect1` (ray streams only; `pickcube` adds the pick around the hit).
+struct PickcubeRaycast<'a> {
+    built: &'a PickcubeBuilt,
+    scratch: QueryScratch,
+}
+
+impl System for PickcubeRaycast<'_> {
+    fn name(&self) -> &'static str {
+        "pickcube-raycast"
+    }
+    fn build_ms(&self) -> f64 {
+        self.built.build_ms
+    }
+    fn bytes_per_triangle(&self) -> f64 {
+        self.built.bytes_per_triangle
+    }
+    fn runs(&self, stream: &str) -> bool {
+        stream.ends_with("rays")
+    }
+    fn begin(&mut self, _pd: f64, _hands: usize) {}
+    fn point(&mut self, _hand: usize, _p: DVec3) -> Answer {
+        unreachable!("pickcube-raycast runs ray streams only")
+    }
+    fn ray(&mut self, _hand: usize, origin: DVec3, direction: DVec3) -> Answer {
+        let ray = Ray::new(origin, direction);
+        query::raycast(&self.built.snapshot, &ray, u32::MAX, &mut self.scratch)
+            .expect("valid")
+            .map(|h| (h.distance, h.triangle))
+    }
+}
+
 /// `query::pick` with the default request (cube, ALL, TOPOLOGY): the library's real pick,
 /// a different question (not checked here; `scaling` checks it against the oracle).
 struct PickcubeTopology<'a> {
@@ -1237,6 +1269,10 @@ fn run_workload(
         Box::new(PickcubeFresh {
             built: &built,
             request: face_request(0.0),
+            scratch: QueryScratch::default(),
+        }),
+        Box::new(PickcubeRaycast {
+            built: &built,
             scratch: QueryScratch::default(),
         }),
         Box::new(PickcubeTopology {

@@ -5,7 +5,7 @@
 //! into leaf order ("direct layout"), so a leaf's `first_index .. first_index + prim_count`
 //! indexes our primitive arrays without obvhs's `primitive_indices` indirection.
 
-use glam::{DVec3, Vec3, Vec3A};
+use glam::{DVec3, Vec3, Vec3A, Vec4};
 use obvhs::{
     BvhBuildParams, aabb::Aabb, bvh2::Bvh2, bvh2::reinsertion::ReinsertionOptimizer,
     cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh, cwbvh::node::CwBvhNode, ploc::PlocBuilder,
@@ -400,8 +400,8 @@ fn larger(a: f32, b: f32) -> f32 {
 }
 
 /// The squared world distance bound (before the rounding allowance) from the cursor to each
-/// of a node's eight child boxes, `f32::INFINITY` for empty children and for children that
-/// miss the region. The child boxes are decoded as `p + extent × q` exactly as obvhs's
+/// of a node's eight child boxes, `f32::INFINITY` for children that miss the region (empty
+/// children get arbitrary values: the walk masks them out). The child boxes are decoded as `p + extent × q` exactly as obvhs's
 /// `child_aabb` does, so they contain the exact boxes; the slack covers the rest.
 #[inline(always)]
 fn region_bounds8(node: &CwBvhNode, q: &RegionQuery) -> [f32; 8] {
@@ -422,8 +422,7 @@ fn region_bounds8(node: &CwBvhNode, q: &RegionQuery) -> [f32; 8] {
             & (ly <= q.hi.y)
             & (q.lo.y <= hy)
             & (lz <= q.hi.z)
-            & (q.lo.z <= hz)
-            & (node.child_meta[c] != 0);
+            & (q.lo.z <= hz);
         let dx = larger(larger(lx - q.p.x, 0.0), q.p.x - hx);
         let dy = larger(larger(ly - q.p.y, 0.0), q.p.y - hy);
         let dz = larger(larger(lz - q.p.z, 0.0), q.p.z - hz);
@@ -433,12 +432,19 @@ fn region_bounds8(node: &CwBvhNode, q: &RegionQuery) -> [f32; 8] {
     out
 }
 
-/// Number of non-empty children of a wide node (empty ones have a zero meta byte).
+/// Bit `c` set for each non-empty child `c` of a wide node (empty ones have a zero meta
+/// byte), and the number of non-empty children; with word arithmetic on the eight meta bytes.
 #[inline(always)]
-fn child_count(node: &CwBvhNode) -> u32 {
+fn child_mask(node: &CwBvhNode) -> (u32, u32) {
+    const LOW7: u64 = 0x7F7F_7F7F_7F7F_7F7F;
     let m = u64::from_le_bytes(node.child_meta);
-    let any = m | (m >> 1) | (m >> 2) | (m >> 3) | (m >> 4) | (m >> 5) | (m >> 6) | (m >> 7);
-    (any & 0x0101_0101_0101_0101).count_ones()
+    // Bit 7 of each byte: set when the byte is non-zero (no carry crosses a byte).
+    let nonzero = (((m & LOW7) + LOW7) | m) & !LOW7;
+    let ones = nonzero >> 7; // 0 or 1 per byte
+    // Byte 7 of the product gathers bit c from byte c; the byte sum counts them.
+    let mask = (ones.wrapping_mul(0x0102_0408_1020_4080) >> 56) as u32;
+    let count = (ones.wrapping_mul(0x0101_0101_0101_0101) >> 56) as u32;
+    (mask, count)
 }
 
 /// A ray in a mesh's local frame, in `f32`, for [`WideTree::walk_ray`].
@@ -448,6 +454,9 @@ pub(crate) struct RayQuery {
     inv_dir: Vec3A,
     /// Axes along which the direction is zero: the slab test there is "origin inside".
     parallel: [bool; 3],
+    /// Whether the slab test may run in the folded form of [`ray_entries8_folded`]: no axis
+    /// is parallel and every `1/dir` component is finite in `f32`.
+    folded: bool,
     t_max: f32,
     /// Added to every node box: covers the rounding of the origin and of the box planes.
     slack: f32,
@@ -463,19 +472,84 @@ impl RayQuery {
             origin: o,
             inv_dir: inv,
             parallel: [dir.x == 0.0, dir.y == 0.0, dir.z == 0.0],
+            folded: inv.is_finite(),
             t_max: if t_max.is_finite() {
                 (t_max as f32).max(0.0) * (1.0 + 4.0 * f32::EPSILON) + f32::MIN_POSITIVE
             } else {
                 f32::INFINITY
             },
-            slack: 1e-6 * (o.abs().max_element() + extent as f32) + f32::MIN_POSITIVE,
+            // The folded slab test rounds four times over terms up to about three times
+            // `extent + |origin|` (see `ray_entries8_folded`): 4e-6 is over ten times that.
+            slack: 4e-6 * (o.abs().max_element() + extent as f32) + f32::MIN_POSITIVE,
         }
     }
 }
 
+/// Eight quantized plane offsets as `f32` lanes (a separate pass, so the conversion
+/// vectorizes instead of running once per lane inside the arithmetic).
+#[inline(always)]
+fn lanes_f32(q: &[u8; 8]) -> [f32; 8] {
+    let mut out = [0f32; 8];
+    for (o, &v) in out.iter_mut().zip(q) {
+        *o = f32::from(v);
+    }
+    out
+}
+
+/// [`ray_entries8`] with the dequantization folded into the slab parameters, for rays with no
+/// parallel axis: per axis and node, `t = (scale·inv)·q + (p − o)·inv ∓ slack·|inv|`, one
+/// multiply-add per plane and child, with the near and far planes chosen once by the sign of
+/// `inv` instead of a compare and swap per child.
+///
+/// Rounding: each parameter is within four roundings of terms bounded by
+/// `|p − o| + |scale·q| ≤ 3·(extent + |origin|)` (times `|inv|`), far below the slack (times
+/// `|inv|`) that widens every plane; the final four-epsilon widening covers the rest, as in
+/// [`ray_entries8`].
+#[inline(always)]
+fn ray_entries8_folded(node: &CwBvhNode, q: &RayQuery) -> [f32; 8] {
+    let extent = node.compute_extent();
+    // Lanes 0..4 and 4..8 as two SSE-width vectors (glam's `Vec4` is one register).
+    let mut near = [Vec4::ZERO; 2];
+    let mut far = [Vec4::splat(q.t_max); 2];
+    let axes = [
+        (&node.child_min_x, &node.child_max_x, node.p.x, extent.x),
+        (&node.child_min_y, &node.child_max_y, node.p.y, extent.y),
+        (&node.child_min_z, &node.child_max_z, node.p.z, extent.z),
+    ];
+    for (a, (q_lo, q_hi, origin, scale)) in axes.into_iter().enumerate() {
+        let inv = q.inv_dir[a];
+        let (q_near, q_far) = if inv >= 0.0 { (q_lo, q_hi) } else { (q_hi, q_lo) };
+        let step = Vec4::splat(scale * inv);
+        let base = (origin - q.origin[a]) * inv;
+        let widen = q.slack * inv.abs();
+        let (base_near, base_far) = (Vec4::splat(base - widen), Vec4::splat(base + widen));
+        let (q_near, q_far) = (lanes_f32(q_near), lanes_f32(q_far));
+        for h in 0..2 {
+            let t_in = step * Vec4::from_slice(&q_near[4 * h..]) + base_near;
+            let t_out = step * Vec4::from_slice(&q_far[4 * h..]) + base_far;
+            near[h] = near[h].max(t_in);
+            far[h] = far[h].min(t_out);
+        }
+    }
+    let margin = Vec4::splat(4.0 * f32::EPSILON);
+    let mut out = [f32::INFINITY; 8];
+    for h in 0..2 {
+        let t_near = near[h] - near[h].abs() * margin;
+        let t_far = far[h] + far[h].abs() * margin;
+        let entry = Vec4::select(
+            t_near.cmple(t_far),
+            t_near.max(Vec4::ZERO),
+            Vec4::INFINITY,
+        );
+        entry.write_to_slice(&mut out[4 * h..]);
+    }
+    out
+}
+
 /// Entry parameters of a ray into a node's eight child boxes, rounded down (far parameters
 /// rounded up) by four `f32` epsilons, so a child the exact ray meets is never missed;
-/// infinity for empty children and children the ray misses.
+/// infinity for children the ray misses (empty children get arbitrary values: the walk masks
+/// them out).
 #[inline(always)]
 fn ray_entries8(node: &CwBvhNode, q: &RayQuery) -> [f32; 8] {
     let extent = node.compute_extent();
@@ -508,9 +582,9 @@ fn ray_entries8(node: &CwBvhNode, q: &RayQuery) -> [f32; 8] {
     for c in 0..8 {
         let t_near = near[c] - near[c].abs() * margin;
         let t_far = far[c] + far[c].abs() * margin;
-        if inside[c] && node.child_meta[c] != 0 && t_near <= t_far {
-            out[c] = larger(t_near, 0.0);
-        }
+        // `&`, not `&&`: one select per lane instead of a branch per child.
+        let live = inside[c] & (t_near <= t_far);
+        out[c] = if live { larger(t_near, 0.0) } else { f32::INFINITY };
     }
     out
 }
@@ -537,16 +611,9 @@ impl WideTree {
             root_bound,
             best,
             counters,
-            |node| {
-                region_bounds8(node, q).map(|b| {
-                    if b == f32::INFINITY {
-                        f64::INFINITY
-                    } else {
-                        // f32 rounding of the three products and two sums is far below 1e-5.
-                        b as f64 * (1.0 - 1e-5)
-                    }
-                })
-            },
+            // f32 rounding of the three products and two sums is far below 1e-5 (and the
+            // product's own rounding far below the rest of that allowance).
+            |node| region_bounds8(node, q).map(|b| b * (1.0 - 1e-5)),
             leaf,
         );
     }
@@ -580,13 +647,23 @@ impl WideTree {
         } else {
             f64::INFINITY
         };
-        self.walk_nodes(
-            root_bound,
-            best,
-            counters,
-            |node| ray_entries8(node, q).map(|t| t as f64),
-            leaf,
-        );
+        if q.folded {
+            self.walk_nodes(
+                root_bound,
+                best,
+                counters,
+                |node| ray_entries8_folded(node, q),
+                leaf,
+            );
+        } else {
+            self.walk_nodes(
+                root_bound,
+                best,
+                counters,
+                |node| ray_entries8(node, q),
+                leaf,
+            );
+        }
     }
 
     /// The wide best-first walk with a bound per child box, the boxes in mesh-local `f32` as
@@ -614,11 +691,14 @@ impl WideTree {
             |node| {
                 let extent = node.compute_extent();
                 let origin: Vec3A = node.p.into();
-                let mut bounds = [f64::INFINITY; 8];
+                let mut bounds = [f32::INFINITY; 8];
                 for (c, b) in bounds.iter_mut().enumerate() {
                     if !node.is_child_empty(c) {
                         let local = node.local_child_aabb(c);
-                        *b = bound(local.min * extent + origin, local.max * extent + origin);
+                        *b = f32_at_most(bound(
+                            local.min * extent + origin,
+                            local.max * extent + origin,
+                        ));
                     }
                 }
                 bounds
@@ -627,9 +707,14 @@ impl WideTree {
         );
     }
 
-    /// The best-first walk shared by the two above: `node_bounds` gives each child's bound
-    /// (infinity culls it, and empty children must get infinity); children are visited
-    /// nearest first and skipped once their bound exceeds `*best`.
+    /// The best-first walk shared by the walks above: `node_bounds` gives each child's bound
+    /// in `f32` (a lower bound of the key of anything inside; infinity culls the child; the
+    /// bounds of empty children are ignored); children are visited nearest first and skipped
+    /// once their bound exceeds `*best`.
+    ///
+    /// The children that survive are found as a bit mask from two four-lane compares against
+    /// `*best` rounded up to `f32` (so no child whose bound is at most `*best` is dropped) and
+    /// the mask of non-empty children; only those are decoded and sorted.
     #[inline(always)]
     fn walk_nodes<N, L>(
         &self,
@@ -639,7 +724,7 @@ impl WideTree {
         mut node_bounds: N,
         mut leaf: L,
     ) where
-        N: FnMut(&CwBvhNode) -> [f64; 8],
+        N: FnMut(&CwBvhNode) -> [f32; 8],
         L: FnMut(usize, usize, &mut f64),
     {
         counters.nodes_visited += 1;
@@ -650,7 +735,7 @@ impl WideTree {
         const LEAF: u32 = 1 << 31;
         let mut stack = WideStack::new();
         stack.push((0, 0, root_bound));
-        let mut children: [(f64, u32, u32); 8] = [(0.0, 0, 0); 8];
+        let mut children: [(f32, u32, u32); 8] = [(0.0, 0, 0); 8];
         while let Some((id, count, entry_bound)) = stack.pop() {
             if entry_bound > *best {
                 continue;
@@ -661,12 +746,19 @@ impl WideTree {
                 continue;
             }
             let node = &self.nodes[id as usize];
-            counters.nodes_visited += u64::from(child_count(node));
+            let (children_present, present) = child_mask(node);
+            counters.nodes_visited += u64::from(present);
+            let bounds = node_bounds(node);
+            // At most f32::MAX, so infinite bounds never pass even when nothing is found yet.
+            let limit = Vec4::splat(f32_at_least(*best).min(f32::MAX));
+            let low = Vec4::from_slice(&bounds[..4]).cmple(limit).bitmask();
+            let high = Vec4::from_slice(&bounds[4..]).cmple(limit).bitmask();
+            let mut survivors = (low | high << 4) & children_present;
             let mut n = 0;
-            for (c, &b) in node_bounds(node).iter().enumerate() {
-                if b == f64::INFINITY || b > *best {
-                    continue;
-                }
+            while survivors != 0 {
+                let c = survivors.trailing_zeros() as usize;
+                survivors &= survivors - 1;
+                let b = bounds[c];
                 let (id, count) = if node.is_leaf(c) {
                     let (start, count) = node.child_primitives(c);
                     (start | LEAF, count)
@@ -683,10 +775,24 @@ impl WideTree {
                 n += 1;
             }
             for &(b, id, count) in &children[..n] {
-                stack.push((id, count, b));
+                stack.push((id, count, f64::from(b)));
             }
         }
     }
+}
+
+/// The least `f32` at least `x` (`x` itself when it is one).
+#[inline(always)]
+fn f32_at_least(x: f64) -> f32 {
+    let f = x as f32;
+    if f64::from(f) < x { f.next_up() } else { f }
+}
+
+/// The greatest `f32` at most `x`, so a lower bound stays one in `f32`.
+#[inline(always)]
+fn f32_at_most(x: f64) -> f32 {
+    let f = x as f32;
+    if f64::from(f) > x { f.next_down() } else { f }
 }
 
 /// The wide traversal's stack: inline for the usual depth, spilling to the heap beyond it.
@@ -972,6 +1078,37 @@ mod tests {
 #[cfg(test)]
 mod wide_tree_tests {
     use super::*;
+
+    #[test]
+    fn child_mask_marks_exactly_the_non_empty_children() {
+        // Every byte value in every position, and mixed nodes, against the per-byte rule.
+        let check = |meta: [u8; 8]| {
+            let node = CwBvhNode {
+                child_meta: meta,
+                ..CwBvhNode::default()
+            };
+            let want: u32 = (0..8).filter(|&c| meta[c] != 0).map(|c| 1 << c).sum();
+            assert_eq!(child_mask(&node), (want, want.count_ones()), "{meta:?}");
+        };
+        for c in 0..8 {
+            for v in 0..=255u8 {
+                let mut meta = [0u8; 8];
+                meta[c] = v;
+                check(meta);
+                check(meta.map(|m| if m == 0 { 0x80 } else { m }));
+                check(meta.map(|m| if m == 0 { 0xFF } else { m }));
+            }
+        }
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..10_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            // Zero out some bytes so empty and non-empty children mix.
+            let holes = (x >> 3) & 0x0101_0101_0101_0101;
+            check((x & !(holes * 0xFF)).to_le_bytes());
+        }
+    }
 
     fn depth(tree: &WideTree, node: usize) -> usize {
         let n = &tree.nodes[node];

@@ -276,6 +276,18 @@ impl Cursor {
         result
     }
 
+    /// Raycast with the cursor's object mask: the first surface the ray meets, no pick
+    /// region. See [`query::raycast`]. Counts as a pick in the statistics; it does not touch
+    /// the cursor's cache or its last hit (hysteresis).
+    ///
+    /// # Errors
+    /// [`crate::ErrorKind::InvalidArgument`] for an invalid ray.
+    pub fn raycast(&mut self, snapshot: &Snapshot, ray: &Ray) -> Result<Option<Hit>> {
+        let result = query::raycast(snapshot, ray, self.request.object_mask, &mut self.scratch);
+        self.account();
+        result
+    }
+
     fn pick_ray_unaccounted(&mut self, snapshot: &Snapshot, ray: &Ray) -> Result<Option<Hit>> {
         ray.validate()?;
         self.request.validate()?;

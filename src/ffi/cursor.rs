@@ -543,6 +543,57 @@ pub unsafe extern "C" fn pickcube_cursor_pick_ray(
     })
 }
 
+/// Raycast: the first surface the ray meets among the objects the cursor's `object_mask`
+/// lets through, with no pick region around it (the cheapest ray query; it is what places a
+/// pick cube where a camera ray meets a surface). A hit is written as a
+/// `PICKCUBE_ENTITY_FACE` hit: `point` on the triangle, `normal` the triangle's unit normal
+/// (oriented by its winding), `triangle` the input triangle, `element` its face, and
+/// `distance` the distance **along the ray** from its origin (world units, at most
+/// `max_distance`). Ties go to the lower object id, then the lower triangle index. No hit is
+/// `PICKCUBE_OK` with `out->kind == PICKCUBE_ENTITY_NONE`. The cursor's filter, shape and pick
+/// distance are not used; the call counts as a pick in `pickcube_cursor_stats()` and leaves
+/// the cursor's cache and hysteresis state alone.
+///
+/// Threading as `pickcube_cursor_pick()`. Never allocates.
+///
+/// Returns `PICKCUBE_OK`, or (`*out` not written) `PICKCUBE_ERROR_NULL_ARGUMENT` (`cursor`,
+/// `scene`, `ray` or `out`), `PICKCUBE_ERROR_INVALID_ARGUMENT` (non-finite origin, zero or
+/// non-finite direction, `max_distance` NaN or `<= 0`; use `INFINITY` for no limit),
+/// `PICKCUBE_ERROR_INVALID_HANDLE`, `PICKCUBE_ERROR_BUSY`.
+///
+/// # Safety
+/// `cursor` and `scene` must be NULL or live; `ray` NULL or readable; `out` NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn pickcube_cursor_raycast(
+    cursor: *mut PickcubeCursor,
+    scene: *const PickcubeScene,
+    ray: *const PickcubeRay,
+    out: *mut PickcubeHit,
+) -> PickcubeStatus {
+    guard("pickcube_cursor_raycast", || {
+        // SAFETY: `cursor` is NULL or a live cursor (safety contract).
+        let cursor = unsafe { cursor_ref(cursor) }?;
+        // SAFETY: `scene` is NULL or a live scene (safety contract).
+        let scene = unsafe { scene_ref(scene, "scene") }?;
+        // SAFETY: `ray` is NULL or readable (safety contract).
+        let ray = unsafe { input_ref(ray, "ray") }?;
+        // SAFETY: `out` is NULL or writable (this function's safety contract).
+        let out = unsafe { Out::new(out, "out") }?;
+        let ray = Ray {
+            origin: dvec3(ray.origin),
+            direction: dvec3(ray.direction),
+            max_distance: ray.max_distance,
+        };
+        let mut state = cursor.lock()?;
+        state.prepare(scene);
+        let state = &mut *state;
+        let snapshot = scene.shared.current_snapshot(&mut state.snapshot);
+        let hit = state.cursor.raycast(snapshot, &ray)?;
+        out.write(hit.as_ref().map_or_else(PickcubeHit::default, hit_to_c));
+        Ok(())
+    })
+}
+
 /// Every entity of the allowed kinds that meets the cursor's region around `position`, one
 /// hit per entity (its nearest point), best first (the order of the cursor's priority, ties
 /// broken by object id then element id); when there is none, the closed objects the

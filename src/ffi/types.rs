@@ -443,7 +443,7 @@ pub struct PickcubeHit {
     /// Vertex and edge: zero.
     pub normal: PickcubeVec3d,
     /// Euclidean distance from the cursor to `point`. For a ray pick that met no surface, the
-    /// distance from the ray.
+    /// distance from the ray; for `pickcube_cursor_raycast()`, the distance along the ray.
     pub distance: f64,
     /// Edge: `k + t` for the point at `t` in [0, 1] along segment `k` of the polyline.
     /// Otherwise -1.

@@ -24,7 +24,7 @@ pub(crate) use pick::{
     prune_key,
 };
 pub use pick::{QueryScratch, pick, pick_all};
-pub use ray::pick_ray;
+pub use ray::{pick_ray, raycast};
 pub(crate) use ray::ray_frame;
 
 /// "No index": the triangle of a non-face hit, the element of an interior hit without one.
@@ -263,7 +263,7 @@ pub struct Hit {
     /// Vertex and edge: zero.
     pub normal: DVec3,
     /// Euclidean distance from the cursor to `point` (world units). For a ray pick that met no
-    /// surface, the distance from the ray.
+    /// surface, the distance from the ray; for a [`raycast`], the distance along the ray.
     pub distance: f64,
     /// Edge: `k + t` for the point `t ∈ [0, 1]` along segment `k` of the polyline (invariant
     /// under every affine transform). Otherwise -1.

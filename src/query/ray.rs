@@ -165,6 +165,41 @@ pub fn pick_ray(
     Ok(near_ray(snapshot, request, ray, &mut scratch.counters))
 }
 
+/// Raycast: the first surface a ray meets, with no pick region around it: the face hit of
+/// the nearest triangle along the ray among the objects visible to `object_mask`, or `None`.
+///
+/// The hit is a [`EntityKind::Face`] hit: `point` is where the ray meets the triangle,
+/// `normal` the triangle's unit normal (oriented by its winding), `triangle` the input
+/// triangle and `element` its face, and `distance` the distance **along the ray** from its
+/// origin (world units), at most `ray.max_distance`. Ties in distance go to the lower object
+/// id, then the lower triangle index. Triangles are hit from both sides; a ray whose origin
+/// lies on a surface hits it at distance 0.
+///
+/// This is what an engine places a pick cube with (see [`pick_ray`], which adds the pick
+/// around the hit point); it is also the cheapest query when only the surface under a ray is
+/// wanted.
+///
+/// # Errors
+/// [`crate::ErrorKind::InvalidArgument`] for a non-finite origin, a zero or non-finite
+/// direction, or a non-positive distance limit.
+pub fn raycast(
+    snapshot: &Snapshot,
+    ray: &Ray,
+    object_mask: u32,
+    scratch: &mut QueryScratch,
+) -> Result<Option<Hit>> {
+    ray.validate()?;
+    Ok(
+        surface_point(snapshot, ray, object_mask, &mut scratch.counters).map(
+            |(position, surface)| {
+                let mut hit = surface_hit_as_face(snapshot, &surface, position);
+                hit.distance = surface.t;
+                hit
+            },
+        ),
+    )
+}
+
 /// Where a ray pick places the region: the point where the ray first meets a surface, with
 /// the triangle it met; `None` when it meets none.
 pub(crate) fn surface_point(

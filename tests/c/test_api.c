@@ -285,6 +285,14 @@ static void test_null_arguments(void) {
                 pickcube_cursor_pick_ray(cursor, scene, NULL, &hit));
     CHECK_FAILS(PICKCUBE_ERROR_NULL_ARGUMENT, "out is NULL",
                 pickcube_cursor_pick_ray(cursor, scene, &ray, NULL));
+    CHECK_FAILS(PICKCUBE_ERROR_NULL_ARGUMENT, "pickcube_cursor_raycast: cursor is NULL",
+                pickcube_cursor_raycast(NULL, scene, &ray, &hit));
+    CHECK_FAILS(PICKCUBE_ERROR_NULL_ARGUMENT, "scene is NULL",
+                pickcube_cursor_raycast(cursor, NULL, &ray, &hit));
+    CHECK_FAILS(PICKCUBE_ERROR_NULL_ARGUMENT, "ray is NULL",
+                pickcube_cursor_raycast(cursor, scene, NULL, &hit));
+    CHECK_FAILS(PICKCUBE_ERROR_NULL_ARGUMENT, "out is NULL",
+                pickcube_cursor_raycast(cursor, scene, &ray, NULL));
     CHECK_FAILS(PICKCUBE_ERROR_NULL_ARGUMENT, "cursor is NULL",
                 pickcube_cursor_pick_all(NULL, scene, p, &hit, 1, &count));
     CHECK_FAILS(PICKCUBE_ERROR_NULL_ARGUMENT, "scene is NULL",

@@ -515,6 +515,17 @@ static void test_bad_pick_arguments(void) {
     ray.max_distance = NAN;
     CHECK_FAILS(PICKCUBE_ERROR_INVALID_ARGUMENT, "ray max_distance = NaN",
                 pickcube_cursor_pick_ray(cursor, scene, &ray, &hit));
+    CHECK_FAILS(PICKCUBE_ERROR_INVALID_ARGUMENT, "pickcube_cursor_raycast: ray max_distance = NaN",
+                pickcube_cursor_raycast(cursor, scene, &ray, &hit));
+    ray.max_distance = INFINITY;
+    ray.direction = pc_vec(0, 0, 0);
+    CHECK_FAILS(PICKCUBE_ERROR_INVALID_ARGUMENT, "pickcube_cursor_raycast: ray direction = (0, 0, 0)",
+                pickcube_cursor_raycast(cursor, scene, &ray, &hit));
+    ray.direction = pc_vec(0, 0, -1);
+    ray.origin = pc_vec(NAN, 0, 0);
+    CHECK_FAILS(PICKCUBE_ERROR_INVALID_ARGUMENT, "pickcube_cursor_raycast: ray origin = (NaN, 0, 0) is not finite",
+                pickcube_cursor_raycast(cursor, scene, &ray, &hit));
+    ray.origin = pc_vec(0.5, 0.5, 1);
     CHECK(memcmp(&hit, &untouched, sizeof hit) == 0);
 
     /* Misaligned and overflowing output buffers. */

@@ -468,6 +468,68 @@ static void test_ray_picks(void) {
     pickcube_scene_release(scene);
 }
 
+static void test_raycast(void) {
+    PickcubeMeshDesc d = pc_cube_desc();
+    PickcubeScene *scene = scene_with(&d, 3, NULL, NULL);
+    PickcubeCursor *cursor = pc_cursor(0.1);
+    PickcubeCursorStats before, after;
+    PickcubeRay ray;
+    PickcubeHit hit, picked;
+
+    /* Near a corner the ray pick answers the vertex; the raycast answers the face it meets,
+     * with the distance along the ray. */
+    ray.origin = pc_vec(0.97, 0.96, 5);
+    ray.direction = pc_vec(0, 0, -3); /* any length */
+    ray.max_distance = INFINITY;
+    CHECK_OK(pickcube_cursor_pick_ray(cursor, scene, &ray, &picked));
+    CHECK(picked.kind == PICKCUBE_ENTITY_VERTEX);
+    CHECK_OK(pickcube_cursor_stats(cursor, &before));
+    CHECK_OK(pickcube_cursor_raycast(cursor, scene, &ray, &hit));
+    CHECK_OK(pickcube_cursor_stats(cursor, &after));
+    CHECK(after.picks == before.picks + 1);
+    CHECK(hit.kind == PICKCUBE_ENTITY_FACE);
+    CHECK(hit.user_data == 3);
+    CHECK(hit.triangle != PICKCUBE_NO_INDEX);
+    CHECK_VEC(hit.point, 0.97, 0.96, 1, EPS);
+    CHECK_VEC(hit.normal, 0, 0, 1, EPS);
+    CHECK_NEAR(hit.distance, 4, EPS);
+    CHECK_NEAR(hit.edge_parameter, -1, 0);
+
+    /* From below, through the bottom face (normal -z, hit from behind counts). */
+    ray.origin = pc_vec(0.25, 0.5, -2);
+    ray.direction = pc_vec(0, 0, 1);
+    CHECK_OK(pickcube_cursor_raycast(cursor, scene, &ray, &hit));
+    CHECK(hit.kind == PICKCUBE_ENTITY_FACE);
+    CHECK_VEC(hit.point, 0.25, 0.5, 0, EPS);
+    CHECK_VEC(hit.normal, 0, 0, -1, EPS);
+    CHECK_NEAR(hit.distance, 2, EPS);
+
+    /* The distance limit, a miss that a ray pick would still answer with an edge, and a
+     * masked-out object. */
+    ray.max_distance = 1.5;
+    CHECK_OK(pickcube_cursor_raycast(cursor, scene, &ray, &hit));
+    CHECK(hit.kind == PICKCUBE_ENTITY_NONE);
+    ray.origin = pc_vec(1.05, 0.5, 5);
+    ray.direction = pc_vec(0, 0, -1);
+    ray.max_distance = INFINITY;
+    CHECK_OK(pickcube_cursor_pick_ray(cursor, scene, &ray, &picked));
+    CHECK(picked.kind == PICKCUBE_ENTITY_EDGE);
+    CHECK_OK(pickcube_cursor_raycast(cursor, scene, &ray, &hit));
+    CHECK(hit.kind == PICKCUBE_ENTITY_NONE);
+    {
+        PickcubeCursorDesc cd = pickcube_cursor_desc_default();
+        PickcubeCursor *masked = NULL;
+        cd.object_mask = 0;
+        CHECK_OK(pickcube_cursor_create(&cd, &masked));
+        ray.origin = pc_vec(0.5, 0.5, 5);
+        CHECK_OK(pickcube_cursor_raycast(masked, scene, &ray, &hit));
+        CHECK(hit.kind == PICKCUBE_ENTITY_NONE);
+        pickcube_cursor_release(masked);
+    }
+    pickcube_cursor_release(cursor);
+    pickcube_scene_release(scene);
+}
+
 static void test_pick_all_ordering(void) {
     PickcubeScene *scene = pc_quad_scene(NULL, NULL);
     PickcubeCursor *topology = pc_cursor(0.1);
@@ -687,6 +749,7 @@ int main(void) {
     RUN(test_transformed_objects);
     RUN(test_masks_and_user_data);
     RUN(test_ray_picks);
+    RUN(test_raycast);
     RUN(test_pick_all_ordering);
     RUN(test_pick_all_two_call_idiom);
     RUN(test_cursor_stats_and_reset);
