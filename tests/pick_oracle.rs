@@ -104,13 +104,16 @@ fn check_scene(seed: u64, offset: DVec3) {
             want.as_ref(),
             &format!("seed {seed}, ray {q} {ray:?}, {request:?}"),
         );
-        let got = query::raycast(&snapshot, &ray, request.object_mask, &mut scratch)
-            .expect("valid ray");
+        let got =
+            query::raycast(&snapshot, &ray, request.object_mask, &mut scratch).expect("valid ray");
         let want = oracle::raycast(&snapshot, &ray, request.object_mask).expect("valid ray");
         assert_same_hit(
             got.as_ref(),
             want.as_ref(),
-            &format!("seed {seed}, raycast {q} {ray:?}, mask {}", request.object_mask),
+            &format!(
+                "seed {seed}, raycast {q} {ray:?}, mask {}",
+                request.object_mask
+            ),
         );
     }
     // Edits between commits: move, hide and remove objects, then check again.

@@ -610,6 +610,14 @@ public:
         if (s != PICKCUBE_OK) return detail::fail<Hit>(s);
         return Hit::from_c(h);
     }
+    /// The first surface the ray meets, no pick region (`pickcube_cursor_raycast()`):
+    /// a face hit whose `distance` is the distance along the ray.
+    Result<Hit> try_raycast(const Scene &scene, const Ray &r) {
+        PickcubeHit h;
+        PickcubeStatus s = pickcube_cursor_raycast(raw_, scene.get(), &r, &h);
+        if (s != PICKCUBE_OK) return detail::fail<Hit>(s);
+        return Hit::from_c(h);
+    }
     /// Every entity in the region, best first.
     Result<std::vector<Hit>> try_pick_all(const Scene &scene, Vec3 position) {
         Result<size_t> n = fill_hits(scene, position);
@@ -673,6 +681,7 @@ public:
     CursorStats stats() const { return try_stats().value(); }
     Hit pick(const Scene &scene, Vec3 position) { return try_pick(scene, position).value(); }
     Hit pick_ray(const Scene &scene, const Ray &r) { return try_pick_ray(scene, r).value(); }
+    Hit raycast(const Scene &scene, const Ray &r) { return try_raycast(scene, r).value(); }
     std::vector<Hit> pick_all(const Scene &scene, Vec3 position) {
         return try_pick_all(scene, position).value();
     }

@@ -349,7 +349,7 @@ namespace Pickcube.Native
         public PickcubeVec3d normal;
         /// <summary>
         /// Euclidean distance from the cursor to `point`. For a ray pick that met no surface, the
-        /// distance from the ray.
+        /// distance from the ray; for `pickcube_cursor_raycast()`, the distance along the ray.
         /// </summary>
         public double distance;
         /// <summary>
@@ -1449,6 +1449,31 @@ namespace Pickcube.Native
         public static extern int pickcube_cursor_pick_ray(IntPtr cursor, IntPtr scene, PickcubeRay* ray, PickcubeHit* @out);
 
         /// <summary>
+        /// Raycast: the first surface the ray meets among the objects the cursor's `object_mask`
+        /// lets through, with no pick region around it (the cheapest ray query; it is what places a
+        /// pick cube where a camera ray meets a surface). A hit is written as a
+        /// `PICKCUBE_ENTITY_FACE` hit: `point` on the triangle, `normal` the triangle's unit normal
+        /// (oriented by its winding), `triangle` the input triangle, `element` its face, and
+        /// `distance` the distance **along the ray** from its origin (world units, at most
+        /// `max_distance`). Ties go to the lower object id, then the lower triangle index. No hit is
+        /// `PICKCUBE_OK` with `out-&gt;kind == PICKCUBE_ENTITY_NONE`. The cursor's filter, shape and pick
+        /// distance are not used; the call counts as a pick in `pickcube_cursor_stats()` and leaves
+        /// the cursor's cache and hysteresis state alone.
+        ///
+        /// Threading as `pickcube_cursor_pick()`. Never allocates.
+        ///
+        /// Returns `PICKCUBE_OK`, or (`*out` not written) `PICKCUBE_ERROR_NULL_ARGUMENT` (`cursor`,
+        /// `scene`, `ray` or `out`), `PICKCUBE_ERROR_INVALID_ARGUMENT` (non-finite origin, zero or
+        /// non-finite direction, `max_distance` NaN or `&lt;= 0`; use `INFINITY` for no limit),
+        /// `PICKCUBE_ERROR_INVALID_HANDLE`, `PICKCUBE_ERROR_BUSY`.
+        ///
+        /// # Safety
+        /// `cursor` and `scene` must be NULL or live; `ray` NULL or readable; `out` NULL or writable.
+        /// </summary>
+        [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        public static extern int pickcube_cursor_raycast(IntPtr cursor, IntPtr scene, PickcubeRay* ray, PickcubeHit* @out);
+
+        /// <summary>
         /// Every entity of the allowed kinds that meets the cursor's region around `position`, one
         /// hit per entity (its nearest point), best first (the order of the cursor's priority, ties
         /// broken by object id then element id); when there is none, the closed objects the
@@ -1665,6 +1690,7 @@ namespace Pickcube.Native
             "pickcube_cursor_stats",
             "pickcube_cursor_pick",
             "pickcube_cursor_pick_ray",
+            "pickcube_cursor_raycast",
             "pickcube_cursor_pick_all",
             "pickcube_snap_desc_default",
             "pickcube_cursor_snap",

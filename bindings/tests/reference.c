@@ -227,6 +227,10 @@ int main(void) {
             printf("ray c%d r%d", k + 1, i);
             hit(&h);
             printf("\n");
+            ok(pickcube_cursor_raycast(cursors[k], scene, &r, &h), "raycast");
+            printf("cast c%d r%d", k + 1, i);
+            hit(&h);
+            printf("\n");
         }
     }
     for (int i = 0; i < 3; i++) {

@@ -406,28 +406,42 @@ fn larger(a: f32, b: f32) -> f32 {
 #[inline(always)]
 fn region_bounds8(node: &CwBvhNode, q: &RegionQuery) -> [f32; 8] {
     let extent = node.compute_extent();
-    let (ex, ey, ez) = (extent.x, extent.y, extent.z);
-    let (px, py, pz) = (node.p.x, node.p.y, node.p.z);
-    let s = q.slack;
+    let slack = Vec4::splat(q.slack);
+    let splat3 = |v: Vec3A| (Vec4::splat(v.x), Vec4::splat(v.y), Vec4::splat(v.z));
+    let (px, py, pz) = splat3(node.p.into());
+    let (ex, ey, ez) = splat3(extent);
+    let (cx, cy, cz) = splat3(q.p);
+    let (lo_x, lo_y, lo_z) = splat3(q.lo);
+    let (hi_x, hi_y, hi_z) = splat3(q.hi);
+    let planes = [
+        lanes_f32(&node.child_min_x),
+        lanes_f32(&node.child_max_x),
+        lanes_f32(&node.child_min_y),
+        lanes_f32(&node.child_max_y),
+        lanes_f32(&node.child_min_z),
+        lanes_f32(&node.child_max_z),
+    ];
     let mut out = [f32::INFINITY; 8];
-    for (c, bound) in out.iter_mut().enumerate() {
-        let lx = px + ex * node.child_min_x[c] as f32 - s;
-        let hx = px + ex * node.child_max_x[c] as f32 + s;
-        let ly = py + ey * node.child_min_y[c] as f32 - s;
-        let hy = py + ey * node.child_max_y[c] as f32 + s;
-        let lz = pz + ez * node.child_min_z[c] as f32 - s;
-        let hz = pz + ez * node.child_max_z[c] as f32 + s;
-        let meets = (lx <= q.hi.x)
-            & (q.lo.x <= hx)
-            & (ly <= q.hi.y)
-            & (q.lo.y <= hy)
-            & (lz <= q.hi.z)
-            & (q.lo.z <= hz);
-        let dx = larger(larger(lx - q.p.x, 0.0), q.p.x - hx);
-        let dy = larger(larger(ly - q.p.y, 0.0), q.p.y - hy);
-        let dz = larger(larger(lz - q.p.z, 0.0), q.p.z - hz);
-        let d2 = (dx * dx + dy * dy + dz * dz) * q.scale_sq;
-        *bound = if meets { d2 } else { f32::INFINITY };
+    // Lanes 0..4 and 4..8 as two SSE-width vectors (glam's `Vec4` is one register).
+    for h in 0..2 {
+        let lane = |k: usize| Vec4::from_slice(&planes[k][4 * h..]);
+        let lx = px + ex * lane(0) - slack;
+        let hx = px + ex * lane(1) + slack;
+        let ly = py + ey * lane(2) - slack;
+        let hy = py + ey * lane(3) + slack;
+        let lz = pz + ez * lane(4) - slack;
+        let hz = pz + ez * lane(5) + slack;
+        let meets = lx.cmple(hi_x)
+            & lo_x.cmple(hx)
+            & ly.cmple(hi_y)
+            & lo_y.cmple(hy)
+            & lz.cmple(hi_z)
+            & lo_z.cmple(hz);
+        let dx = (lx - cx).max(Vec4::ZERO).max(cx - hx);
+        let dy = (ly - cy).max(Vec4::ZERO).max(cy - hy);
+        let dz = (lz - cz).max(Vec4::ZERO).max(cz - hz);
+        let d2 = (dx * dx + dy * dy + dz * dz) * Vec4::splat(q.scale_sq);
+        Vec4::select(meets, d2, Vec4::INFINITY).write_to_slice(&mut out[4 * h..]);
     }
     out
 }
@@ -518,7 +532,11 @@ fn ray_entries8_folded(node: &CwBvhNode, q: &RayQuery) -> [f32; 8] {
     ];
     for (a, (q_lo, q_hi, origin, scale)) in axes.into_iter().enumerate() {
         let inv = q.inv_dir[a];
-        let (q_near, q_far) = if inv >= 0.0 { (q_lo, q_hi) } else { (q_hi, q_lo) };
+        let (q_near, q_far) = if inv >= 0.0 {
+            (q_lo, q_hi)
+        } else {
+            (q_hi, q_lo)
+        };
         let step = Vec4::splat(scale * inv);
         let base = (origin - q.origin[a]) * inv;
         let widen = q.slack * inv.abs();
@@ -536,11 +554,7 @@ fn ray_entries8_folded(node: &CwBvhNode, q: &RayQuery) -> [f32; 8] {
     for h in 0..2 {
         let t_near = near[h] - near[h].abs() * margin;
         let t_far = far[h] + far[h].abs() * margin;
-        let entry = Vec4::select(
-            t_near.cmple(t_far),
-            t_near.max(Vec4::ZERO),
-            Vec4::INFINITY,
-        );
+        let entry = Vec4::select(t_near.cmple(t_far), t_near.max(Vec4::ZERO), Vec4::INFINITY);
         entry.write_to_slice(&mut out[4 * h..]);
     }
     out
@@ -584,7 +598,11 @@ fn ray_entries8(node: &CwBvhNode, q: &RayQuery) -> [f32; 8] {
         let t_far = far[c] + far[c].abs() * margin;
         // `&`, not `&&`: one select per lane instead of a branch per child.
         let live = inside[c] & (t_near <= t_far);
-        out[c] = if live { larger(t_near, 0.0) } else { f32::INFINITY };
+        out[c] = if live {
+            larger(t_near, 0.0)
+        } else {
+            f32::INFINITY
+        };
     }
     out
 }

@@ -24,8 +24,8 @@ pub(crate) use pick::{
     prune_key,
 };
 pub use pick::{QueryScratch, pick, pick_all};
-pub use ray::{pick_ray, raycast};
 pub(crate) use ray::ray_frame;
+pub use ray::{pick_ray, raycast};
 
 /// "No index": the triangle of a non-face hit, the element of an interior hit without one.
 ///

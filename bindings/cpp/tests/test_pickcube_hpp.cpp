@@ -301,6 +301,12 @@ void run_reference_script() {
             std::fprintf(g_out, "ray c%d r%d", k + 1, i);
             put_hit(h);
             std::fprintf(g_out, "\n");
+            Hit cast = unwrap(cursors[k]->try_raycast(scene, r), "raycast");
+            pickcube_cursor_raycast(raws[k]->p, scene.get(), &r, &raw);
+            T_CHECK(same_hit(cast, raw));
+            std::fprintf(g_out, "cast c%d r%d", k + 1, i);
+            put_hit(cast);
+            std::fprintf(g_out, "\n");
         }
     }
     for (int i = 0; i < 3; i++) {

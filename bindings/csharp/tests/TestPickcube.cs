@@ -248,9 +248,13 @@ static unsafe class TestPickcube
                         Api.pickcube_cursor_pick_ray(raws[k], sc, &r, &raw);
                         Check(Same(h, raw), "ray pick equals the raw call");
                         o.Append("ray c").Append(k + 1).Append(" r").Append(i); PutHit(h); o.Append('\n');
+                        Hit cast = cursors[k].Raycast(scene, r.origin, r.direction, r.max_distance);
+                        Api.pickcube_cursor_raycast(raws[k], sc, &r, &raw);
+                        Check(Same(cast, raw), "raycast equals the raw call");
+                        o.Append("cast c").Append(k + 1).Append(" r").Append(i); PutHit(cast); o.Append('\n');
                     }
                 }
-                Called("pickcube_cursor_pick"); Called("pickcube_cursor_pick_ray");
+                Called("pickcube_cursor_pick"); Called("pickcube_cursor_pick_ray"); Called("pickcube_cursor_raycast");
                 var small = new Hit[1];
                 for (int i = 0; i < 3; i++)
                 {

@@ -72,6 +72,12 @@ namespace Pickcube
             return cursor.PickRay(scene, ray.origin.ToPickcube(), ray.direction.ToPickcube(), maxDistance);
         }
 
+        /// <summary>Raycast along a Unity ray: the first surface it meets, no pick region.</summary>
+        public static Hit Raycast(this Cursor cursor, Scene scene, Ray ray, float maxDistance = float.PositiveInfinity)
+        {
+            return cursor.Raycast(scene, ray.origin.ToPickcube(), ray.direction.ToPickcube(), maxDistance);
+        }
+
         public static Color GizmoColor(EntityKind kind)
         {
             switch (kind)

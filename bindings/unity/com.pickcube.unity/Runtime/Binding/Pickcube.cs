@@ -538,6 +538,18 @@ namespace Pickcube
             return Hit.From(ref h);
         }
 
+        /// <summary>The first surface the ray meets, no pick region (a face hit whose Distance is
+        /// the distance along the ray; Kind None when the ray meets nothing).</summary>
+        public Hit Raycast(Scene scene, PickcubeVec3d origin, PickcubeVec3d direction,
+                           double maxDistance = double.PositiveInfinity)
+        {
+            PickcubeRay ray;
+            ray.origin = origin; ray.direction = direction; ray.max_distance = maxDistance;
+            PickcubeHit h;
+            Library.Check(Api.pickcube_cursor_raycast(Live(), SceneOf(scene), &ray, &h));
+            return Hit.From(ref h);
+        }
+
         /// <summary>Every entity in the region, best first (allocates the result array).</summary>
         public Hit[] PickAll(Scene scene, PickcubeVec3d position)
         {
