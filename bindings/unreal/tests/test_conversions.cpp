@@ -229,6 +229,14 @@ void test_end_to_end() {
         T_CHECK(hit.kind == PICKCUBE_ENTITY_FACE &&
                 near(c.point_from_world(Vec3{hit.point.x, hit.point.y, hit.point.z}),
                      expected_point, 1e-6));
+        // The raycast meets the same point; its distance is along the ray, in world units.
+        PickcubeHit cast;
+        T_CHECK(pickcube_cursor_raycast(cursor, scene, &r, &cast) == PICKCUBE_OK);
+        T_CHECK(cast.kind == PICKCUBE_ENTITY_FACE &&
+                near(c.point_from_world(Vec3{cast.point.x, cast.point.y, cast.point.z}),
+                     expected_point, 1e-6));
+        T_CHECK(std::fabs(c.distance_from_world(cast.distance) - (500.0 - expected_point.z)) <
+                1e-6);
         pickcube_cursor_release(cursor);
         pickcube_scene_release(scene);
     }

@@ -225,6 +225,19 @@ FPickcubeHit UPickcubeWorldSubsystem::PickRay(FVector Origin, FVector Direction,
     return ConvertHit(H);
 }
 
+FPickcubeHit UPickcubeWorldSubsystem::Raycast(FVector Origin, FVector Direction, double MaxDistance)
+{
+    if (!EnsureScene()) return FPickcubeHit();
+    const pickcube_ue::Convention C = Conv();
+    const Vec3 O = C.point_to_world(pickcube_ue::from_xyz(Origin));
+    const Vec3 D = C.direction_to_world(pickcube_ue::from_xyz(Direction));
+    PickcubeRay Ray{{O.x, O.y, O.z}, {D.x, D.y, D.z}, C.distance_to_world(MaxDistance)};
+    PickcubeHit H;
+    const PickcubeStatus S = pickcube_cursor_raycast(Cursor, Scene, &Ray, &H);
+    if (S != PICKCUBE_OK) { LogFailure(TEXT("raycast"), S); return FPickcubeHit(); }
+    return ConvertHit(H);
+}
+
 FPickcubeSnapResult UPickcubeWorldSubsystem::SnapAt(FVector Location, double Tolerance, int32 Modes)
 {
     FPickcubeSnapResult R;

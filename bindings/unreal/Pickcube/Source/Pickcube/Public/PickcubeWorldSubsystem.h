@@ -112,6 +112,10 @@ public:
     UFUNCTION(BlueprintCallable, Category = "Pickcube")
     FPickcubeHit PickRay(FVector Origin, FVector Direction, double PickDistance = 2.0, double MaxDistance = 1.0e7);
 
+    /** The first surface along a ray, no pick region (Distance: along the ray, cm). */
+    UFUNCTION(BlueprintCallable, Category = "Pickcube")
+    FPickcubeHit Raycast(FVector Origin, FVector Direction, double MaxDistance = 1.0e7);
+
     /** Snaps at Location within Tolerance (cm): endpoints, midpoints, centres, intersections... */
     UFUNCTION(BlueprintCallable, Category = "Pickcube")
     FPickcubeSnapResult SnapAt(FVector Location, double Tolerance = 3.0, int32 Modes = 16383);
