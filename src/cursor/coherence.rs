@@ -106,8 +106,11 @@ pub(crate) struct Coherence {
     backoff_len: [u32; 3],
     /// The objects of a zone's ball while it is checked (see `nearby_objects`).
     ball_objects: Vec<(f64, u32)>,
-    /// Lists of dropped zones, reused so that measuring does not allocate.
+    /// The object set of a zone's ball, found again when a zone is checked after a commit.
+    ball_check: Vec<NearbyObject>,
+    /// Lists and object sets of dropped zones, reused so that measuring does not allocate.
     spare: Vec<Vec<NearPrimitive>>,
+    spare_objects: Vec<Vec<NearbyObject>>,
     /// Bumped whenever the face zone changes; the inside set below is valid for one stamp.
     face_zone_stamp: u64,
     /// Objects containing the cursor, valid while the cursor stays in the part of the face
@@ -119,6 +122,9 @@ pub(crate) struct Coherence {
     step_estimate: Option<f64>,
     /// Whether this pick's position is a jump away from the last one.
     jumped: bool,
+    /// Whether the last winner can meet this pick's region: it met the last region, so a step
+    /// longer than the region's diameter puts it out of reach, and the warm start is skipped.
+    winner_in_reach: bool,
 }
 
 /// Work done so far in a query, in child-box tests; an exact primitive computation costs
@@ -160,9 +166,9 @@ fn zone_slack(zone: &NeutralZone, position: DVec3) -> f64 {
         + 1e-9 * zone.clearance
 }
 
-/// The objects whose boxes meet the ball, by slot. Leaves the candidate objects in `scratch`
-/// as they were (a pick may validate a zone between collecting them and searching them): the
-/// ball's are collected in `spare`, a buffer kept for this.
+/// The objects whose boxes meet the ball, by slot, into `objects`. Leaves the candidate
+/// objects in `scratch` as they were (a pick may validate a zone between collecting them and
+/// searching them): the ball's are collected in `spare`, a buffer kept for this.
 fn nearby_objects(
     snapshot: &Snapshot,
     request: &PickRequest,
@@ -170,7 +176,8 @@ fn nearby_objects(
     radius: f64,
     scratch: &mut QueryScratch,
     spare: &mut Vec<(f64, u32)>,
-) -> Vec<NearbyObject> {
+    objects: &mut Vec<NearbyObject>,
+) {
     let ball = PickRequest {
         shape: RegionShape::Sphere,
         pick_distance: radius,
@@ -179,18 +186,15 @@ fn nearby_objects(
     std::mem::swap(&mut scratch.objects, spare);
     candidate_objects(snapshot, &ball, &QueryFrame::new(&ball, centre), scratch);
     std::mem::swap(&mut scratch.objects, spare);
-    let mut objects: Vec<NearbyObject> = spare
-        .iter()
-        .filter_map(|&(_, slot)| {
-            snapshot.slot(slot).map(|o| NearbyObject {
-                slot,
-                id: o.id(),
-                revision: o.revision(),
-            })
+    objects.clear();
+    objects.extend(spare.iter().filter_map(|&(_, slot)| {
+        snapshot.slot(slot).map(|o| NearbyObject {
+            slot,
+            id: o.id(),
+            revision: o.revision(),
         })
-        .collect();
+    }));
     objects.sort_unstable_by_key(|o| o.slot);
-    objects
 }
 
 impl Coherence {
@@ -219,15 +223,18 @@ impl Coherence {
         let r = circumradius(request) * (1.0 + 1e-9);
         let inside = moved + r + slack < zone.clearance;
         let valid = inside
-            && (zone.commit == snapshot.commit_number()
-                || nearby_objects(
+            && (zone.commit == snapshot.commit_number() || {
+                nearby_objects(
                     snapshot,
                     request,
                     zone.centre,
                     zone.clearance,
                     scratch,
                     &mut self.ball_objects,
-                ) == zone.objects);
+                    &mut self.ball_check,
+                );
+                self.ball_check == zone.objects
+            });
         if !valid {
             self.drop_zone(index);
             return None;
@@ -288,6 +295,7 @@ impl Coherence {
         if let Some(zone) = self.zones[index].take() {
             let paid = self.zone_saved[index] > zone.cost;
             self.spare.push(zone.near);
+            self.spare_objects.push(zone.objects);
             if paid {
                 self.backoff_len[index] = 0;
             } else {
@@ -342,18 +350,21 @@ impl Coherence {
         }
         // A zone that cannot outlast the cursor's next step is not worth keeping.
         if clearance > r * 1.01 + step.min(h) {
+            let mut objects = self.spare_objects.pop().unwrap_or_default();
+            nearby_objects(
+                snapshot,
+                request,
+                position,
+                clearance,
+                scratch,
+                &mut self.ball_objects,
+                &mut objects,
+            );
             self.zones[index] = Some(NeutralZone {
                 centre: position,
                 clearance,
                 near,
-                objects: nearby_objects(
-                    snapshot,
-                    request,
-                    position,
-                    clearance,
-                    scratch,
-                    &mut self.ball_objects,
-                ),
+                objects,
                 commit: snapshot.commit_number(),
                 cost: 0.0,
             });
@@ -384,6 +395,9 @@ impl Coherence {
         kind: EntityKind,
         frames: &mut FrameCache<'s>,
     ) -> Option<Candidate> {
+        if !self.winner_in_reach {
+            return None;
+        }
         let winner = self.winner.filter(|w| w.kind == kind)?;
         let instance = snapshot
             .slot(winner.slot)
@@ -422,7 +436,10 @@ impl Coherence {
         }
         let h = request.pick_distance;
         self.jumped = false;
+        self.winner_in_reach = true;
         if let Some(last) = self.last_position {
+            self.winner_in_reach =
+                last.distance(position) <= 2.0 * circumradius(request) * (1.0 + 1e-9);
             let step = last.distance(position).max(h * 1e-3);
             let estimate = self.step_estimate.unwrap_or(step);
             // A teleport (a step far beyond the recent ones) gets a fresh pick and no zone
