@@ -6,8 +6,8 @@
 mod common;
 
 use common::*;
-use glam::DVec3;
-use pickcube::{EntityKind, Ray, oracle, query};
+use glam::{DAffine3, DVec3};
+use pickcube::{EntityKind, Ray, Scene, oracle, query};
 use proptest::prelude::{ProptestConfig, any, proptest};
 
 /// Query points: uniform in the scene's neighbourhood, and near mesh positions (where ties,
@@ -230,6 +230,54 @@ fn large_world_offsets_keep_full_accuracy() {
                         "seed {seed}: {a:?} vs {b:?} is not a boundary case"
                     );
                 }
+            }
+        }
+    }
+}
+
+/// Rays whose direction has tiny components (down to subnormal) along the axes they nearly
+/// follow: the folded slab test would overflow its cancelling terms and cull the box the ray
+/// meets, so such rays must take the unfolded test. Against the oracle, for boxes near the
+/// origin and far from it.
+#[test]
+fn nearly_axis_parallel_rays_meet_what_the_oracle_meets() {
+    for tiny in [
+        1e-20, 1e-25, 1e-30, 1e-33, 1e-35, 1e-36, 1e-37, 1e-38, 3e-39,
+    ] {
+        for (origin, lo, hi) in [
+            (
+                DVec3::new(0.0, 15.0, 15.0),
+                DVec3::splat(10.0),
+                DVec3::splat(30.0),
+            ),
+            (
+                DVec3::new(0.0, 1.5, 1.5),
+                DVec3::splat(1.0),
+                DVec3::splat(3.0),
+            ),
+            (
+                DVec3::new(-1e6, 1e6 + 0.5, 1e6 + 0.5),
+                DVec3::splat(1e6),
+                DVec3::splat(1e6 + 1.0),
+            ),
+        ] {
+            let mut scene = Scene::new();
+            let mesh = scene.add_mesh(&box_mesh(lo, hi).desc()).expect("valid box");
+            scene
+                .add_object(mesh, DAffine3::IDENTITY, 1)
+                .expect("identity");
+            let snapshot = scene.commit();
+            for dir in [
+                DVec3::new(1.0, tiny, tiny),
+                DVec3::new(1.0, -tiny, tiny),
+                DVec3::new(1.0, tiny, 0.0),
+            ] {
+                let ray = Ray::new(origin, dir);
+                let mut scratch = query::QueryScratch::default();
+                let got = query::raycast(&snapshot, &ray, u32::MAX, &mut scratch).expect("valid");
+                let want = oracle::raycast(&snapshot, &ray, u32::MAX).expect("valid");
+                assert_eq!(got, want, "tiny {tiny:e}, box {lo}..{hi}, direction {dir}");
+                assert!(got.is_some(), "the ray along x meets the box {lo}..{hi}");
             }
         }
     }

@@ -468,8 +468,10 @@ pub(crate) struct RayQuery {
     inv_dir: Vec3A,
     /// Axes along which the direction is zero: the slab test there is "origin inside".
     parallel: [bool; 3],
-    /// Whether the slab test may run in the folded form of [`ray_entries8_folded`]: no axis
-    /// is parallel and every `1/dir` component is finite in `f32`.
+    /// Whether the slab test may run in the folded form of [`ray_entries8_folded`]: every
+    /// `1/dir` component is finite in `f32` and small enough that the folded terms (up to
+    /// `|1/dir|·3·(extent + |origin|)`) stay far from `f32` overflow. Rays with zero or tiny
+    /// direction components take [`ray_entries8`], whose differences come before the products.
     folded: bool,
     t_max: f32,
     /// Added to every node box: covers the rounding of the origin and of the box planes.
@@ -486,14 +488,16 @@ impl RayQuery {
             origin: o,
             inv_dir: inv,
             parallel: [dir.x == 0.0, dir.y == 0.0, dir.z == 0.0],
-            folded: inv.is_finite(),
+            folded: inv.is_finite()
+                && inv.abs().max_element() * (o.abs().max_element() + extent as f32)
+                    < f32::MAX / 1024.0,
             t_max: if t_max.is_finite() {
                 (t_max as f32).max(0.0) * (1.0 + 4.0 * f32::EPSILON) + f32::MIN_POSITIVE
             } else {
                 f32::INFINITY
             },
             // The folded slab test rounds four times over terms up to about three times
-            // `extent + |origin|` (see `ray_entries8_folded`): 4e-6 is over ten times that.
+            // `extent + |origin|` (see `ray_entries8_folded`): 4e-6 is over five times that.
             slack: 4e-6 * (o.abs().max_element() + extent as f32) + f32::MIN_POSITIVE,
         }
     }
@@ -510,15 +514,18 @@ fn lanes_f32(q: &[u8; 8]) -> [f32; 8] {
     out
 }
 
-/// [`ray_entries8`] with the dequantization folded into the slab parameters, for rays with no
-/// parallel axis: per axis and node, `t = (scale·inv)·q + (p − o)·inv ∓ slack·|inv|`, one
-/// multiply-add per plane and child, with the near and far planes chosen once by the sign of
-/// `inv` instead of a compare and swap per child.
+/// [`ray_entries8`] with the dequantization folded into the slab parameters, for rays whose
+/// `1/dir` is finite and not huge (`RayQuery::folded`): per axis and node,
+/// `t = (scale·inv)·q + (p − o)·inv ∓ slack·|inv|`, one multiply-add per plane and child, with
+/// the near and far planes chosen once by the sign of `inv` instead of a compare and swap per
+/// child.
 ///
 /// Rounding: each parameter is within four roundings of terms bounded by
 /// `|p − o| + |scale·q| ≤ 3·(extent + |origin|)` (times `|inv|`), far below the slack (times
 /// `|inv|`) that widens every plane; the final four-epsilon widening covers the rest, as in
-/// [`ray_entries8`].
+/// [`ray_entries8`]. The two terms may be large and cancel: a nearly axis-parallel ray would
+/// overflow them to infinities of opposite sign (a NaN that culls the child), which is why
+/// such rays take [`ray_entries8`].
 #[inline(always)]
 fn ray_entries8_folded(node: &CwBvhNode, q: &RayQuery) -> [f32; 8] {
     let extent = node.compute_extent();

@@ -122,8 +122,9 @@ pub(crate) struct Coherence {
     step_estimate: Option<f64>,
     /// Whether this pick's position is a jump away from the last one.
     jumped: bool,
-    /// Whether the last winner can meet this pick's region: it met the last region, so a step
-    /// longer than the region's diameter puts it out of reach, and the warm start is skipped.
+    /// Whether the last winner can still meet this pick's region. A vertex winner lay within
+    /// the last region, so a step longer than the region's diameter puts it out of reach and
+    /// its warm start is skipped (an edge or a face may reach across, so theirs is kept).
     winner_in_reach: bool,
 }
 
@@ -395,10 +396,10 @@ impl Coherence {
         kind: EntityKind,
         frames: &mut FrameCache<'s>,
     ) -> Option<Candidate> {
-        if !self.winner_in_reach {
+        let winner = self.winner.filter(|w| w.kind == kind)?;
+        if winner.kind == EntityKind::Vertex && !self.winner_in_reach {
             return None;
         }
-        let winner = self.winner.filter(|w| w.kind == kind)?;
         let instance = snapshot
             .slot(winner.slot)
             .filter(|o| o.id() == winner.object)?;
