@@ -153,6 +153,9 @@ int main(void) {
     ray.max_distance = INFINITY;                         /* no limit */
     check(pickcube_cursor_pick_ray(cursor, scene, &ray, &hit), "pickcube_cursor_pick_ray");
     print_hit("ray", &hit); /* the top face of the far cube at z = 1 */
+    /* A raycast is the surface hit alone (no pick region); its distance is along the ray. */
+    check(pickcube_cursor_raycast(cursor, scene, &ray, &hit), "pickcube_cursor_raycast");
+    print_hit("raycast", &hit); /* the same face, 9 along the ray */
 
     /* ---- 8. Pick-all: every entity meeting the pick cube, best first. ----------------- */
     /* Two-call idiom: capacity 0 asks for the count; then a buffer of that size. */

@@ -60,7 +60,7 @@ fail() { FAILED=$((FAILED + 1)); echo "FAIL $1"; [ -n "${2:-}" ] && echo "$2" | 
 if "$BUILD/minimal" >"$OUT/minimal.txt" 2>&1; then
     d=$(diff <(grep -v '^stats' "$OUT/minimal.txt") "$TESTS/minimal.expected")
     [ -z "$d" ] && pass "minimal: output" || fail "minimal: output" "$d"
-    grep -q '^stats      picks 10, ' "$OUT/minimal.txt" && pass "minimal: statistics line" ||
+    grep -q '^stats      picks 11, ' "$OUT/minimal.txt" && pass "minimal: statistics line" ||
         fail "minimal: statistics line" "$(grep '^stats' "$OUT/minimal.txt")"
 else
     fail "minimal: exit status" "$(cat "$OUT/minimal.txt")"
