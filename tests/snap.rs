@@ -1914,6 +1914,102 @@ proptest! {
     }
 }
 
+/// A cursor move: a small step, a jitter in place, a rest or a jump (scene units).
+fn cursor_move_strategy() -> impl Strategy<Value = DVec3> {
+    let d = || (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0).prop_map(|(x, y, z)| DVec3::new(x, y, z));
+    prop_oneof![
+        6 => d().prop_map(|v| v * 0.03),
+        2 => d().prop_map(|v| v * 1e-4),
+        1 => Just(DVec3::ZERO),
+        1 => d().prop_map(|v| v * 2.0),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// A context that keeps its gather lists (and neutral zone) from snap to snap, driven along
+    /// a cursor path with scene and context edits between the steps, snaps exactly as the
+    /// brute-force oracle and as a context without coherence, all three updating their hover
+    /// history and previous winner alike.
+    #[test]
+    fn kept_gather_lists_snap_as_the_oracle_along_cursor_paths_with_edits(
+        scene_desc in scene_strategy(),
+        desc in desc_strategy(),
+        start in near_grid_point(),
+        moves in prop::collection::vec(cursor_move_strategy(), 10..60),
+        edits in prop::collection::vec((0usize..60, 0u8..6, -0.2f64..0.2), 0..4),
+    ) {
+        let Some((mut scene, objects)) = build(&scene_desc) else {
+            return Ok(());
+        };
+        let mut snapshot = scene.commit();
+        let mut cached = SnapContext::new();
+        let mut uncached = SnapContext::new();
+        uncached.coherence = false;
+        let mut oracle = SnapContext::new();
+        let (mut fast, mut slow) = (Vec::new(), Vec::new());
+        let mut counters = Default::default();
+        let mut p = start;
+        for (i, step) in moves.into_iter().enumerate() {
+            for &(_, kind, amount) in edits.iter().filter(|e| e.0 == i) {
+                let object = objects[i % objects.len()];
+                match kind {
+                    // (The object may have been removed by an earlier edit.)
+                    0 => {
+                        if let Ok(t) = scene.transform(object) {
+                            let shift = DVec3::new(amount, 0.0, amount * 0.5);
+                            scene.set_transform(object, DAffine3::from_translation(shift) * t).unwrap();
+                        }
+                    }
+                    1 => {
+                        let _ = scene.set_mask(object, if amount < 0.0 { 0 } else { u32::MAX });
+                    }
+                    2 => {
+                        let _ = scene.remove_object(object);
+                    }
+                    3 => {
+                        for ctx in [&mut cached, &mut uncached, &mut oracle] {
+                            ctx.special_points.set(object, &[p + DVec3::splat(amount * 0.1)]).unwrap();
+                        }
+                    }
+                    4 => {
+                        for ctx in [&mut cached, &mut uncached, &mut oracle] {
+                            ctx.circle_fit_tolerance = 1e-3 * (1.0 + amount.abs() * 10.0);
+                        }
+                    }
+                    _ => {
+                        let mesh = snapshot.object(object).map(|o| o.mesh_id());
+                        if let Some(mesh) = mesh {
+                            let circle = EdgeCircle {
+                                edge: 0,
+                                centre: p,
+                                normal: DVec3::Z,
+                                radius: 0.5 + amount.abs(),
+                            };
+                            for ctx in [&mut cached, &mut uncached, &mut oracle] {
+                                ctx.set_edge_circles(mesh, &[circle]).unwrap();
+                            }
+                        }
+                    }
+                }
+                snapshot = scene.commit();
+            }
+            p += step;
+            let a = pickcube::snap::snap(&snapshot, &desc, p, &mut cached, &mut counters).unwrap();
+            let b = pickcube::snap::snap(&snapshot, &desc, p, &mut uncached, &mut counters).unwrap();
+            let o = snap_brute_force(&snapshot, &desc, p, &mut oracle, true, &mut slow).unwrap();
+            prop_assert_eq!(a, b, "at step {} ({})", i, p);
+            prop_assert_eq!(a, o, "at step {} ({})", i, p);
+            // The candidate lists too (they do not change the context's state).
+            let x = snap_candidates(&snapshot, &desc, p, &mut cached, &mut counters, &mut fast).unwrap();
+            let y = snap_brute_force(&snapshot, &desc, p, &mut oracle, false, &mut slow).unwrap();
+            prop_assert!(same_candidates(&fast, &slow), "at {}:\nkept {:#?}\noracle {:#?}", p, fast, slow);
+            prop_assert_eq!(x, y);
+        }
+    }
+}
+
 #[test]
 fn dense_region_matches_the_oracle_with_the_intersection_budget() {
     // Many crossing lines inside the tolerance: more than the pairing budget.

@@ -262,38 +262,65 @@ fn closest_segment_segment(a0: DVec3, a1: DVec3, b0: DVec3, b1: DVec3) -> Option
 /// cbindgen:ignore
 pub const MAX_INTERSECTION_PRIMITIVES: usize = 64;
 
-/// The segments nearest to the cursor (all of them when there are few), in canonical order.
-fn nearest_segments(all: &[GSegment], distance: impl Fn(&GSegment) -> f64) -> Vec<GSegment> {
-    let mut v: Vec<(f64, GSegment)> = all.iter().map(|s| (distance(s), *s)).collect();
-    if v.len() > MAX_INTERSECTION_PRIMITIVES {
-        v.sort_by(|a, b| {
-            a.0.total_cmp(&b.0)
-                .then((a.1.obj, a.1.edge, a.1.segment).cmp(&(b.1.obj, b.1.edge, b.1.segment)))
-        });
-        v.truncate(MAX_INTERSECTION_PRIMITIVES);
-        v.sort_by_key(|x| (x.1.obj, x.1.edge, x.1.segment));
-    }
-    v.into_iter().map(|x| x.1).collect()
+/// Buffers candidate generation reuses from one snap to the next.
+#[derive(Debug, Default)]
+pub(crate) struct Scratch {
+    hover: Vec<(f64, ObjectId, u32)>,
+    by_distance: Vec<(f64, GSegment)>,
+    segments: Vec<GSegment>,
+    apparent: Vec<GSegment>,
+    triangles_by_distance: Vec<(f64, GTriangle)>,
+    triangles: Vec<GTriangle>,
+    edges: Vec<(ObjectId, u32)>,
 }
 
-/// The triangles nearest to the cursor (all of them when there are few), in canonical order.
-fn nearest_triangles(all: &[GTriangle]) -> Vec<GTriangle> {
-    let mut v: Vec<(f64, GTriangle)> = all
-        .iter()
-        .map(|t| {
-            let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, t.a, t.b, t.c);
-            (q.length(), *t)
-        })
-        .collect();
-    if v.len() > MAX_INTERSECTION_PRIMITIVES {
-        v.sort_by(|a, b| {
-            a.0.total_cmp(&b.0)
-                .then((a.1.obj, a.1.triangle).cmp(&(b.1.obj, b.1.triangle)))
-        });
-        v.truncate(MAX_INTERSECTION_PRIMITIVES);
-        v.sort_by_key(|x| (x.1.obj, x.1.triangle));
+/// The segments nearest to the cursor (all of them when there are few), in canonical order;
+/// `by_distance` and `out` are buffers.
+fn nearest_segments<'a>(
+    all: &'a [GSegment],
+    distance: impl Fn(&GSegment) -> f64,
+    by_distance: &mut Vec<(f64, GSegment)>,
+    out: &'a mut Vec<GSegment>,
+) -> &'a [GSegment] {
+    if all.len() <= MAX_INTERSECTION_PRIMITIVES {
+        return all;
     }
-    v.into_iter().map(|x| x.1).collect()
+    let v = by_distance;
+    v.clear();
+    v.extend(all.iter().map(|s| (distance(s), *s)));
+    v.sort_by(|a, b| {
+        a.0.total_cmp(&b.0)
+            .then((a.1.obj, a.1.edge, a.1.segment).cmp(&(b.1.obj, b.1.edge, b.1.segment)))
+    });
+    v.truncate(MAX_INTERSECTION_PRIMITIVES);
+    v.sort_by_key(|x| (x.1.obj, x.1.edge, x.1.segment));
+    out.clear();
+    out.extend(v.iter().map(|x| x.1));
+    out
+}
+
+/// The triangles nearest to the cursor (all of them when there are few), in canonical order;
+/// `by_distance` and `out` are buffers.
+fn nearest_triangles<'a>(
+    all: &'a [GTriangle],
+    by_distance: &mut Vec<(f64, GTriangle)>,
+    out: &'a mut Vec<GTriangle>,
+) -> &'a [GTriangle] {
+    if all.len() <= MAX_INTERSECTION_PRIMITIVES {
+        return all;
+    }
+    let v = by_distance;
+    v.clear();
+    v.extend(all.iter().map(|t| (t.q.length(), *t)));
+    v.sort_by(|a, b| {
+        a.0.total_cmp(&b.0)
+            .then((a.1.obj, a.1.triangle).cmp(&(b.1.obj, b.1.triangle)))
+    });
+    v.truncate(MAX_INTERSECTION_PRIMITIVES);
+    v.sort_by_key(|x| (x.1.obj, x.1.triangle));
+    out.clear();
+    out.extend(v.iter().map(|x| x.1));
+    out
 }
 
 /// Whether two segments are neighbours on the same polyline (they share an end point).
@@ -358,6 +385,16 @@ pub(crate) fn generate(
 ) {
     let position = setup.position;
     let modes = setup.desc.modes;
+    let mut scratch = std::mem::take(&mut ctx.scratch);
+    let Scratch {
+        hover,
+        by_distance,
+        segments: nearest_buffer,
+        apparent,
+        triangles_by_distance,
+        triangles: triangles_buffer,
+        edges,
+    } = &mut scratch;
     let mut sink = Sink {
         setup,
         last: ctx.last_winner(),
@@ -385,7 +422,7 @@ pub(crate) fn generate(
     }
 
     // Segments: near edge and perpendicular (one per polyline), hovered straight edges.
-    let mut hover: Vec<(f64, ObjectId, u32)> = Vec::new();
+    hover.clear();
     let mut i = 0;
     while i < g.segments.len() {
         let first = g.segments[i];
@@ -397,7 +434,7 @@ pub(crate) fn generate(
             && g.segments[j].edge == first.edge
         {
             let s = g.segments[j];
-            let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, s.a, s.b);
+            let (q, t) = (s.q, s.t);
             let d = q.length();
             if near.is_none_or(|n| d < n.0) {
                 near = Some((d, q, s.segment as f64 + t));
@@ -462,7 +499,7 @@ pub(crate) fn generate(
     }
     hover.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
     hovered.clear();
-    for (_, id, e) in &hover {
+    for (_, id, e) in hover.iter() {
         if !hovered.contains(&(*id, *e)) {
             hovered.push((*id, *e));
         }
@@ -470,11 +507,7 @@ pub(crate) fn generate(
 
     // Intersections of two edges in 3D.
     if modes.contains(SnapMode::Intersection) {
-        let segments = nearest_segments(&g.segments, |s| {
-            geom::closest_point_on_segment(DVec3::ZERO, s.a, s.b)
-                .0
-                .length()
-        });
+        let segments = nearest_segments(&g.segments, |s| s.q.length(), by_distance, nearest_buffer);
         for (x_i, x) in segments.iter().enumerate() {
             for y in &segments[x_i + 1..] {
                 if same_polyline_neighbours(x, y) {
@@ -521,12 +554,17 @@ pub(crate) fn generate(
                 let d = p - plane.origin;
                 DVec2::new(d.dot(plane.u), d.dot(plane.v))
             };
-            let ls = nearest_segments(&g.line_segments, |s| {
-                let f = |p: DVec3| p - plane.n * p.dot(plane.n);
-                geom::closest_point_on_segment(DVec3::ZERO, f(s.a), f(s.b))
-                    .0
-                    .length()
-            });
+            let ls = nearest_segments(
+                &g.line_segments,
+                |s| {
+                    let f = |p: DVec3| p - plane.n * p.dot(plane.n);
+                    geom::closest_point_on_segment(DVec3::ZERO, f(s.a), f(s.b))
+                        .0
+                        .length()
+                },
+                by_distance,
+                apparent,
+            );
             for (x_i, x) in ls.iter().enumerate() {
                 for y in &ls[x_i + 1..] {
                     if same_polyline_neighbours(x, y) {
@@ -583,10 +621,15 @@ pub(crate) fn generate(
         // the radius of the cursor's pixel; the point is on the edge nearer to the eye.
         if let Some(view) = &setup.view {
             let world = |p: DVec3| position + p;
-            let vs = nearest_segments(&g.view_segments, |s| {
-                view.segment_distance(world(s.a), world(s.b))
-                    .unwrap_or(f64::INFINITY)
-            });
+            let vs = nearest_segments(
+                &g.view_segments,
+                |s| {
+                    view.segment_distance(world(s.a), world(s.b))
+                        .unwrap_or(f64::INFINITY)
+                },
+                by_distance,
+                apparent,
+            );
             for (x_i, x) in vs.iter().enumerate() {
                 for y in &vs[x_i + 1..] {
                     if same_polyline_neighbours(x, y) {
@@ -656,9 +699,9 @@ pub(crate) fn generate(
             }
         }
         // An edge piercing a face of another object.
-        let triangles = nearest_triangles(&g.triangles);
-        for s in &segments {
-            for tri in &triangles {
+        let triangles = nearest_triangles(&g.triangles, triangles_by_distance, triangles_buffer);
+        for s in segments {
+            for tri in triangles {
                 if s.obj == tri.obj {
                     continue;
                 }
@@ -687,14 +730,15 @@ pub(crate) fn generate(
 
     // Extension and parallel: straight edges hovered now or recently.
     if modes.contains(SnapMode::Extension) || modes.contains(SnapMode::Parallel) {
-        let mut edges: Vec<(ObjectId, u32)> = hovered.clone();
-        for e in ctx.history_snapshot() {
+        edges.clear();
+        edges.extend_from_slice(hovered);
+        for e in ctx.hover_history() {
             if !edges.contains(&e) {
                 edges.push(e);
             }
         }
         edges.sort_unstable();
-        for (id, edge) in edges {
+        for &(id, edge) in edges.iter() {
             let Some(inst) = snapshot.object(id) else {
                 continue;
             };
@@ -844,7 +888,7 @@ pub(crate) fn generate(
         {
             let t = g.triangles[j];
             let n = (t.b - t.a).cross(t.c - t.a).normalize_or_zero();
-            let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, t.a, t.b, t.c);
+            let q = t.q;
             let d = q.length();
             if near.is_none_or(|x| d < x.0) {
                 near = Some((d, q, t.triangle, n));
@@ -984,6 +1028,7 @@ pub(crate) fn generate(
             }
         }
     }
+    ctx.scratch = scratch;
 }
 
 /// The polar line indices worth testing for an in-plane direction at `phi` degrees in

@@ -107,6 +107,7 @@ impl SnapPoints {
     }
 }
 
+#[derive(Clone)]
 struct CacheEntry {
     mesh: Weak<Mesh>,
     features: Arc<MeshFeatures>,
@@ -125,16 +126,20 @@ pub struct SnapContext {
     fit_tolerance_used: f64,
     exact_circles: HashMap<MeshId, Vec<EdgeCircle>>,
     cache: HashMap<(usize, MeshId), CacheEntry>,
+    /// The entry last looked up (most snaps meet one or two meshes): spares the hashing.
+    last: Option<((usize, MeshId), CacheEntry)>,
     history: VecDeque<(ObjectId, u32)>,
     last_winner: Option<SnapIdentity>,
     pub(crate) gathered: Gathered,
     pub(crate) candidates: Vec<super::SnapCandidate>,
+    pub(crate) scratch: super::candidates::Scratch,
     pub(crate) ray_found: Vec<super::SnapCandidate>,
     /// Use the snap neutral zone (the coherence cache for snapping; default on). Results are
     /// identical either way; see [`SnapContext::neutral_zone_hits`]. [`crate::Cursor`]'s snap
     /// methods use it only when the cursor's [`crate::CursorOptions::coherence`] is on too.
     pub coherence: bool,
     pub(crate) zone: super::zone::ZoneState,
+    pub(crate) kept: super::kept::KeptGather,
     /// Bumped when exact circle data changes (the features, and so the neutral zone).
     feature_revision: u64,
 }
@@ -164,13 +169,16 @@ impl SnapContext {
             fit_tolerance_used: 1e-3,
             exact_circles: HashMap::new(),
             cache: HashMap::new(),
+            last: None,
             history: VecDeque::new(),
             last_winner: None,
             gathered: Gathered::default(),
             candidates: Vec::new(),
+            scratch: super::candidates::Scratch::default(),
             ray_found: Vec::new(),
             coherence: true,
             zone: super::zone::ZoneState::default(),
+            kept: super::kept::KeptGather::default(),
             feature_revision: 0,
         }
     }
@@ -201,6 +209,7 @@ impl SnapContext {
             self.exact_circles.insert(mesh, circles.to_vec());
         }
         self.cache.retain(|k, _| k.1 != mesh);
+        self.last = None;
         self.feature_revision += 1;
         Ok(())
     }
@@ -230,10 +239,13 @@ impl SnapContext {
         self.last_winner = None;
     }
 
-    /// Drops the per-mesh caches and the neutral zone (they are rebuilt on demand).
+    /// Drops the per-mesh caches, the neutral zone and the kept gather list (they are rebuilt
+    /// on demand).
     pub fn clear_caches(&mut self) {
         self.cache.clear();
+        self.last = None;
         self.zone.forget();
+        self.kept.forget();
     }
 
     /// Number of meshes with cached snap features.
@@ -246,10 +258,6 @@ impl SnapContext {
         self.history.iter().copied()
     }
 
-    pub(crate) fn history_snapshot(&self) -> Vec<(ObjectId, u32)> {
-        self.history.iter().copied().collect()
-    }
-
     pub(crate) fn last_winner(&self) -> Option<SnapIdentity> {
         self.last_winner
     }
@@ -258,15 +266,21 @@ impl SnapContext {
     pub(crate) fn features(&mut self, instance: &ObjectInstance) -> Arc<MeshFeatures> {
         if self.fit_tolerance_used != self.circle_fit_tolerance {
             self.cache.clear();
+            self.last = None;
             self.fit_tolerance_used = self.circle_fit_tolerance;
         }
         let key = (Arc::as_ptr(&instance.mesh) as usize, instance.mesh_id);
+        // A weak reference keeps its allocation from being reused, so an entry whose pointer
+        // is the live mesh's is that mesh's.
+        let current = |entry: &CacheEntry| Weak::as_ptr(&entry.mesh) == Arc::as_ptr(&instance.mesh);
+        if let Some((k, entry)) = &self.last {
+            if *k == key && current(entry) {
+                return entry.features.clone();
+            }
+        }
         if let Some(entry) = self.cache.get(&key) {
-            if entry
-                .mesh
-                .upgrade()
-                .is_some_and(|m| Arc::ptr_eq(&m, &instance.mesh))
-            {
+            if current(entry) {
+                self.last = Some((key, entry.clone()));
                 return entry.features.clone();
             }
         }

@@ -111,6 +111,9 @@ pub(crate) struct MeshFeatures {
     /// Features in leaf order of `tree`.
     pub features: Vec<Feature>,
     pub tree: Tree,
+    /// Every node's box contains its children's: a walk with a bound that grows with the box
+    /// then reaches exactly the leaves whose own bound passes.
+    pub nested: bool,
 }
 
 fn storage(mesh: &Mesh, i: u32) -> DVec3 {
@@ -241,13 +244,27 @@ impl MeshFeatures {
                 .collect();
             (Tree { nodes: bvh.nodes }, ordered)
         };
+        let nested = nested(&tree);
         MeshFeatures {
             edges,
             faces,
             features,
             tree,
+            nested,
         }
     }
+}
+
+/// Whether every inner node's box contains both children's boxes.
+fn nested(tree: &Tree) -> bool {
+    let nodes = &tree.nodes;
+    nodes.iter().all(|n| {
+        n.is_leaf()
+            || [n.first_index, n.first_index + 1].into_iter().all(|c| {
+                let child = &nodes[c as usize];
+                n.aabb.min.cmple(child.aabb.min).all() && child.aabb.max.cmple(n.aabb.max).all()
+            })
+    })
 }
 
 fn arc_length_midpoint(mesh: &Mesh, pts: &[u32]) -> (DVec3, f64) {

@@ -11,7 +11,9 @@ use super::candidates::Setup;
 use super::context::SnapContext;
 use super::features::MeshFeatures;
 use super::view::View;
-use crate::bvh::{TraversalCounters, boxes_overlap, line_meets_box, ray_box_entry, traverse};
+use crate::bvh::{
+    SegmentRef, TraversalCounters, boxes_overlap, line_meets_box, ray_box_entry, traverse,
+};
 use crate::error::Result;
 use crate::geom;
 use crate::query::{EntityFilter, ObjectFrame, PickRequest, QueryFrame, Ray, RegionShape};
@@ -42,6 +44,32 @@ pub(crate) struct GSegment {
     pub ib: u32,
     pub a: DVec3,
     pub b: DVec3,
+    /// For the segments around the cursor ([`Gathered::segments`]): the segment's point
+    /// nearest to the cursor and its parameter, as the exact test found them (zero in the
+    /// other lists).
+    pub q: DVec3,
+    pub t: f64,
+}
+
+impl GSegment {
+    pub(super) fn of(obj: u32, s: &SegmentRef, a: DVec3, b: DVec3) -> Self {
+        Self {
+            obj,
+            edge: s.edge,
+            segment: s.segment,
+            ia: s.a,
+            ib: s.b,
+            a,
+            b,
+            q: DVec3::ZERO,
+            t: 0.0,
+        }
+    }
+
+    /// With the nearest point `(q, t)` of the exact test.
+    pub(super) fn near(self, (q, t): (DVec3, f64)) -> Self {
+        Self { q, t, ..self }
+    }
 }
 
 /// A triangle (query frame) with its leaf slot, input index and face.
@@ -53,6 +81,8 @@ pub(crate) struct GTriangle {
     pub a: DVec3,
     pub b: DVec3,
     pub c: DVec3,
+    /// The triangle's point nearest to the cursor, as the exact test found it.
+    pub q: DVec3,
 }
 
 /// A feature of an object's mesh (index into [`MeshFeatures::features`]).
@@ -85,6 +115,9 @@ pub(crate) struct Gathered {
     /// apparent intersections in the camera view).
     pub view_segments: Vec<GSegment>,
     pub special: Vec<GSpecial>,
+    /// Object slots met by the search around the cursor, near the working plane's normal
+    /// line, near the view's pick line, and all of them: buffers reused between snaps.
+    slots: [Vec<u32>; 4],
 }
 
 impl Gathered {
@@ -115,7 +148,7 @@ impl Gathered {
 }
 
 /// The pick request whose sphere is the gather region.
-fn region_request(setup: &Setup) -> PickRequest {
+pub(super) fn region_request(setup: &Setup) -> PickRequest {
     PickRequest {
         shape: RegionShape::Sphere,
         pick_distance: setup.gather_radius,
@@ -126,7 +159,7 @@ fn region_request(setup: &Setup) -> PickRequest {
 }
 
 /// The exact tests, shared by both gatherings.
-mod exact {
+pub(super) mod exact {
     use super::*;
 
     #[inline]
@@ -134,17 +167,18 @@ mod exact {
         q.length() <= radius
     }
 
+    /// The nearest point and its parameter, when within the radius.
     #[inline]
-    pub fn segment(a: DVec3, b: DVec3, radius: f64) -> bool {
-        geom::closest_point_on_segment(DVec3::ZERO, a, b).0.length() <= radius
+    pub fn segment(a: DVec3, b: DVec3, radius: f64) -> Option<(DVec3, f64)> {
+        let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
+        (q.length() <= radius).then_some((q, t))
     }
 
+    /// The nearest point, when within the radius.
     #[inline]
-    pub fn triangle(a: DVec3, b: DVec3, c: DVec3, radius: f64) -> bool {
-        geom::closest_point_on_triangle(DVec3::ZERO, a, b, c)
-            .0
-            .length()
-            <= radius
+    pub fn triangle(a: DVec3, b: DVec3, c: DVec3, radius: f64) -> Option<DVec3> {
+        let q = geom::closest_point_on_triangle(DVec3::ZERO, a, b, c).0;
+        (q.length() <= radius).then_some(q)
     }
 
     /// The segment's screen projection within the view radius of the cursor's pixel.
@@ -168,21 +202,21 @@ fn object_needed(instance: &ObjectInstance, setup: &Setup) -> bool {
     instance.mask & setup.desc.object_mask != 0
 }
 
-fn prune(radius: f64) -> f64 {
+pub(super) fn prune(radius: f64) -> f64 {
     radius * radius * (1.0 + 1e-9) + f64::MIN_POSITIVE
 }
 
 /// Slots of the needed objects whose world boxes pass `meets` (a conservative box test), found
-/// through the object tree with the same test on its nodes.
-fn objects_meeting(
+/// through the object tree with the same test on its nodes (appended to `slots`).
+pub(super) fn objects_meeting(
     snapshot: &Snapshot,
     setup: &Setup,
     counters: &mut TraversalCounters,
+    slots: &mut Vec<u32>,
     meets: impl Fn(DVec3, DVec3) -> bool,
-) -> Vec<u32> {
+) {
     let tree = &snapshot.tree;
     let bound = |lo: DVec3, hi: DVec3| if meets(lo, hi) { 0.0 } else { f64::INFINITY };
-    let mut slots = Vec::new();
     let mut key = f64::INFINITY;
     traverse(&tree.tree, &mut key, counters, bound, |first, count, _| {
         for &slot in &tree.slots[first..first + count] {
@@ -194,85 +228,101 @@ fn objects_meeting(
             }
         }
     });
-    slots
+}
+
+/// Slots of the needed objects whose world boxes come within `r` of the cursor, found through
+/// the object tree (appended to `slots`).
+pub(super) fn ball_objects(
+    snapshot: &Snapshot,
+    setup: &Setup,
+    r: f64,
+    counters: &mut TraversalCounters,
+    slots: &mut Vec<u32>,
+) {
+    let tree = &snapshot.tree;
+    let (lo_w, hi_w) = (setup.position - r, setup.position + r);
+    let mut key = prune(r);
+    traverse(
+        &tree.tree,
+        &mut key,
+        counters,
+        |lo, hi| {
+            if boxes_overlap(lo, hi, lo_w, hi_w) {
+                geom::distance_squared_point_aabb(setup.position, lo, hi)
+            } else {
+                f64::INFINITY
+            }
+        },
+        |first, count, key| {
+            for i in first..first + count {
+                let slot = tree.slots[i];
+                let Some(instance) = snapshot.slot(slot) else {
+                    continue;
+                };
+                if !object_needed(instance, setup) {
+                    continue;
+                }
+                let d = geom::distance_squared_point_aabb(
+                    setup.position,
+                    instance.world_min,
+                    instance.world_max,
+                );
+                if d <= *key {
+                    slots.push(slot);
+                }
+            }
+        },
+    );
 }
 
 /// Accelerated gathering.
 /// With `skip_ball` (the snap neutral zone holds), the search around the cursor (vertices,
-/// segments, triangles, features, special points) is skipped: it would find nothing.
+/// segments, triangles, features, special points) is skipped: it would find nothing. With
+/// `keep`, the context's kept gather list ([`super::kept`]) stands in for the mesh tree walks
+/// where it covers the gather (the result is the same).
 pub(crate) fn gather(
     snapshot: &Snapshot,
     setup: &Setup,
     ctx: &mut SnapContext,
     counters: &mut TraversalCounters,
     skip_ball: bool,
+    keep: bool,
     out: &mut Gathered,
 ) {
     out.clear();
+    let mut kept = std::mem::take(&mut ctx.kept);
+    if keep {
+        kept.prepare(snapshot, setup, ctx, counters, !skip_ball);
+    }
     let request = region_request(setup);
     let frame = QueryFrame::new(&request, setup.position);
     let r = setup.gather_radius;
-    let (lo_w, hi_w) = (setup.position - r, setup.position + r);
-    let tree = &snapshot.tree;
-    let mut slots: Vec<u32> = Vec::new();
-    if setup.need_region && !skip_ball {
-        let mut key = prune(r);
-        traverse(
-            &tree.tree,
-            &mut key,
-            counters,
-            |lo, hi| {
-                if boxes_overlap(lo, hi, lo_w, hi_w) {
-                    geom::distance_squared_point_aabb(setup.position, lo, hi)
-                } else {
-                    f64::INFINITY
-                }
-            },
-            |first, count, key| {
-                for i in first..first + count {
-                    let slot = tree.slots[i];
-                    let Some(instance) = snapshot.slot(slot) else {
-                        continue;
-                    };
-                    if !object_needed(instance, setup) {
-                        continue;
-                    }
-                    let d = geom::distance_squared_point_aabb(
-                        setup.position,
-                        instance.world_min,
-                        instance.world_max,
-                    );
-                    if d <= *key {
-                        slots.push(slot);
-                    }
-                }
-            },
-        );
+    let [mut slots, mut line_slots, mut view_slots, mut all] = std::mem::take(&mut out.slots);
+    for v in [&mut slots, &mut line_slots, &mut view_slots, &mut all] {
+        v.clear();
     }
-    let mut line_slots: Vec<u32> = match setup.line_normal() {
-        Some(n) => {
-            let (rr, o, inv) = (setup.radius, setup.position, n.recip());
-            objects_meeting(snapshot, setup, counters, |lo, hi| {
-                line_meets_box(o, inv, lo - rr, hi + rr)
-            })
-        }
-        None => Vec::new(),
-    };
-    let mut view_slots: Vec<u32> = match &setup.view {
-        Some(view) => {
-            let mm = view.object_matrix(&glam::DAffine3::IDENTITY);
-            objects_meeting(snapshot, setup, counters, |lo, hi| {
-                view.box_near(&mm, lo, hi)
-            })
-        }
-        None => Vec::new(),
-    };
-    let mut all: Vec<u32> = slots
-        .iter()
-        .chain(line_slots.iter())
-        .chain(view_slots.iter())
-        .copied()
-        .collect();
+    if setup.need_region && !skip_ball {
+        ball_objects(snapshot, setup, r, counters, &mut slots);
+    }
+    if let Some(n) = setup.line_normal() {
+        let (rr, o, inv) = (setup.radius, setup.position, n.recip());
+        objects_meeting(snapshot, setup, counters, &mut line_slots, |lo, hi| {
+            line_meets_box(o, inv, lo - rr, hi + rr)
+        });
+    }
+    if let Some(view) = &setup.view {
+        let mm = view.object_matrix(&glam::DAffine3::IDENTITY);
+        objects_meeting(snapshot, setup, counters, &mut view_slots, |lo, hi| {
+            view.box_near(&mm, lo, hi)
+        });
+    }
+    all.extend(
+        slots
+            .iter()
+            .chain(line_slots.iter())
+            .chain(view_slots.iter())
+            .copied(),
+    );
     all.sort_unstable();
     all.dedup();
     slots.sort_unstable();
@@ -292,15 +342,32 @@ pub(crate) fn gather(
         let object = ObjectFrame::new(instance, &frame);
         let obj = obj as u32;
         if slots.binary_search(&slot).is_ok() {
-            gather_object(&object, obj, setup, &features, counters, out);
+            let needs_features = setup.need_features || setup.need_segments;
+            match keep
+                .then(|| kept.ball_object(slot, needs_features.then_some(&features)))
+                .flatten()
+            {
+                Some(k) => super::kept::gather_object(&object, obj, setup, k, counters, out),
+                None => gather_object(&object, obj, setup, &features, counters, out),
+            }
         }
         if line_slots.binary_search(&slot).is_ok() {
-            gather_line(instance, &object, obj, setup, counters, out);
+            match (
+                keep.then(|| kept.line_object(slot)).flatten(),
+                setup.line_normal(),
+            ) {
+                (Some(k), Some(n)) => {
+                    super::kept::gather_line(&object, obj, n, setup.radius, k, counters, out)
+                }
+                _ => gather_line(instance, &object, obj, setup, counters, out),
+            }
         }
         if view_slots.binary_search(&slot).is_ok() {
             gather_view(instance, &object, obj, setup, counters, out);
         }
     }
+    ctx.kept = kept;
+    out.slots = [slots, line_slots, view_slots, all];
     if !skip_ball {
         gather_special(snapshot, setup, ctx, false, out);
     }
@@ -318,7 +385,6 @@ fn gather_object(
     let mesh = &object.instance.mesh;
     let trees = &mesh.trees;
     let r = setup.gather_radius;
-    let bound = |lo: DVec3, hi: DVec3| object.region_bound(lo, hi);
     // The mesh trees take the region walk with its f32 node tests (same bounds as `bound`).
     let region = object.region_query();
     if setup.need_vertices {
@@ -343,16 +409,8 @@ fn gather_object(
                 for i in first..first + n {
                     let s = trees.edge_segments[i];
                     let (a, b) = (object.vertex(s.a), object.vertex(s.b));
-                    if exact::segment(a, b, r) {
-                        out.segments.push(GSegment {
-                            obj,
-                            edge: s.edge,
-                            segment: s.segment,
-                            ia: s.a,
-                            ib: s.b,
-                            a,
-                            b,
-                        });
+                    if let Some(near) = exact::segment(a, b, r) {
+                        out.segments.push(GSegment::of(obj, &s, a, b).near(near));
                     }
                 }
             });
@@ -368,20 +426,39 @@ fn gather_object(
             });
     }
     if setup.need_features {
-        let mut key = prune(r);
-        traverse(&features.tree, &mut key, counters, bound, |first, n, _| {
-            for i in first..first + n {
-                out.features.push(GFeature {
-                    obj,
-                    feature: i as u32,
-                });
-            }
-        });
+        gather_features(object, obj, setup, features, counters, out);
     }
 }
 
+/// The features in the leaves of the feature tree a region walk reaches.
+pub(super) fn gather_features(
+    object: &ObjectFrame<'_>,
+    obj: u32,
+    setup: &Setup,
+    features: &MeshFeatures,
+    counters: &mut TraversalCounters,
+    out: &mut Gathered,
+) {
+    let bound = |lo: DVec3, hi: DVec3| object.region_bound(lo, hi);
+    let mut key = prune(setup.gather_radius);
+    traverse(&features.tree, &mut key, counters, bound, |first, n, _| {
+        for i in first..first + n {
+            out.features.push(GFeature {
+                obj,
+                feature: i as u32,
+            });
+        }
+    });
+}
+
 /// Triangle slot `i` of the object's face tree, if it lies within `r` of the cursor.
-fn gather_triangle(object: &ObjectFrame<'_>, obj: u32, i: usize, r: f64, out: &mut Gathered) {
+pub(super) fn gather_triangle(
+    object: &ObjectFrame<'_>,
+    obj: u32,
+    i: usize,
+    r: f64,
+    out: &mut Gathered,
+) {
     let mesh = &object.instance.mesh;
     let trees = &mesh.trees;
     let c = trees.face_corners[i];
@@ -390,7 +467,7 @@ fn gather_triangle(object: &ObjectFrame<'_>, obj: u32, i: usize, r: f64, out: &m
         object.vertex(c[1]),
         object.vertex(c[2]),
     );
-    if exact::triangle(a, b, cc, r) {
+    if let Some(q) = exact::triangle(a, b, cc, r) {
         let triangle = trees.face_triangles[i];
         out.triangles.push(GTriangle {
             obj,
@@ -399,6 +476,7 @@ fn gather_triangle(object: &ObjectFrame<'_>, obj: u32, i: usize, r: f64, out: &m
             a,
             b,
             c: cc,
+            q,
         });
     }
 }
@@ -414,8 +492,26 @@ fn gather_line(
     let Some(n) = setup.line_normal() else {
         return;
     };
-    let trees = &instance.mesh.trees;
     let r = setup.radius;
+    walk_line(instance, object, n, r, counters, |s| {
+        let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+        if exact::segment_near_normal_line(a, b, n, r) {
+            out.line_segments.push(GSegment::of(obj, s, a, b));
+        }
+    });
+}
+
+/// Calls `found` with the object's edge segments in the edge-tree leaves that can come within
+/// `r` of the line through the cursor along `n` (world direction).
+pub(super) fn walk_line(
+    instance: &ObjectInstance,
+    object: &ObjectFrame<'_>,
+    n: DVec3,
+    r: f64,
+    counters: &mut TraversalCounters,
+    mut found: impl FnMut(&SegmentRef),
+) {
+    let trees = &instance.mesh.trees;
     let origin = object.local_position;
     let dir = instance.from_world.transform_vector3(n);
     let m = instance.from_world.matrix3.transpose();
@@ -429,20 +525,8 @@ fn gather_line(
     };
     let mut key = f64::INFINITY;
     let leaf = |first: usize, count: usize, _: &mut f64| {
-        for i in first..first + count {
-            let s = trees.edge_segments[i];
-            let (a, b) = (object.vertex(s.a), object.vertex(s.b));
-            if exact::segment_near_normal_line(a, b, n, r) {
-                out.line_segments.push(GSegment {
-                    obj,
-                    edge: s.edge,
-                    segment: s.segment,
-                    ia: s.a,
-                    ib: s.b,
-                    a,
-                    b,
-                });
-            }
+        for s in &trees.edge_segments[first..first + count] {
+            found(s);
         }
     };
     // A line along a local axis (the usual case: an axis-aligned working plane and an
@@ -488,15 +572,7 @@ fn gather_view(
                 let s = trees.edge_segments[i];
                 let (a, b) = (object.vertex(s.a), object.vertex(s.b));
                 if exact::segment_in_view(view, setup.position, a, b) {
-                    out.view_segments.push(GSegment {
-                        obj,
-                        edge: s.edge,
-                        segment: s.segment,
-                        ia: s.a,
-                        ib: s.b,
-                        a,
-                        b,
-                    });
+                    out.view_segments.push(GSegment::of(obj, &s, a, b));
                 }
             }
         },
@@ -558,6 +634,16 @@ fn gather_special(
     }
 }
 
+/// Segment `k` (ends `w`) of polyline `e`.
+fn segment_ref(e: usize, k: usize, w: &[u32]) -> SegmentRef {
+    SegmentRef {
+        a: w[0],
+        b: w[1],
+        edge: e as u32,
+        segment: k as u32,
+    }
+}
+
 /// Brute-force gathering: every primitive of every visible object through the exact tests.
 pub(crate) fn gather_brute_force(
     snapshot: &Snapshot,
@@ -602,16 +688,9 @@ pub(crate) fn gather_brute_force(
                 for e in 0..topology.edge_count() {
                     for (k, w) in topology.edge(e).windows(2).enumerate() {
                         let (a, b) = (object.vertex(w[0]), object.vertex(w[1]));
-                        if exact::segment(a, b, r) {
-                            out.segments.push(GSegment {
-                                obj,
-                                edge: e as u32,
-                                segment: k as u32,
-                                ia: w[0],
-                                ib: w[1],
-                                a,
-                                b,
-                            });
+                        if let Some(near) = exact::segment(a, b, r) {
+                            let s = segment_ref(e, k, w);
+                            out.segments.push(GSegment::of(obj, &s, a, b).near(near));
                         }
                     }
                 }
@@ -635,15 +714,8 @@ pub(crate) fn gather_brute_force(
                 for (k, w) in topology.edge(e).windows(2).enumerate() {
                     let (a, b) = (object.vertex(w[0]), object.vertex(w[1]));
                     if exact::segment_in_view(view, setup.position, a, b) {
-                        out.view_segments.push(GSegment {
-                            obj,
-                            edge: e as u32,
-                            segment: k as u32,
-                            ia: w[0],
-                            ib: w[1],
-                            a,
-                            b,
-                        });
+                        let s = segment_ref(e, k, w);
+                        out.view_segments.push(GSegment::of(obj, &s, a, b));
                     }
                 }
             }
@@ -653,15 +725,8 @@ pub(crate) fn gather_brute_force(
                 for (k, w) in topology.edge(e).windows(2).enumerate() {
                     let (a, b) = (object.vertex(w[0]), object.vertex(w[1]));
                     if exact::segment_near_normal_line(a, b, n, setup.radius) {
-                        out.line_segments.push(GSegment {
-                            obj,
-                            edge: e as u32,
-                            segment: k as u32,
-                            ia: w[0],
-                            ib: w[1],
-                            a,
-                            b,
-                        });
+                        let s = segment_ref(e, k, w);
+                        out.line_segments.push(GSegment::of(obj, &s, a, b));
                     }
                 }
             }

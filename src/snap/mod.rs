@@ -114,6 +114,7 @@ mod candidates;
 mod context;
 mod features;
 mod gather;
+mod kept;
 mod ray;
 mod view;
 mod zone;
@@ -986,7 +987,9 @@ enum Gathering {
 }
 
 /// Gathers and generates the candidates around one position (unranked, appended to `out`);
-/// `hovered` receives the hovered straight edges, nearest first.
+/// `hovered` receives the hovered straight edges, nearest first. With `keep_list` (and the
+/// context's coherence), the kept gather list is used and renewed: for a cursor that moves
+/// coherently, not for the scattered positions of a ray snap.
 #[allow(clippy::too_many_arguments)]
 fn collect(
     snapshot: &Snapshot,
@@ -996,6 +999,7 @@ fn collect(
     ctx: &mut SnapContext,
     counters: &mut crate::bvh::TraversalCounters,
     gathering: Gathering,
+    keep_list: bool,
     out: &mut Vec<SnapCandidate>,
     hovered: &mut Vec<(crate::scene::ObjectId, u32)>,
 ) {
@@ -1011,8 +1015,18 @@ fn collect(
                 skipped = zone::holds(snapshot, &setup, ctx);
             } else {
                 ctx.zone.forget();
+                ctx.kept.forget();
             }
-            gather::gather(snapshot, &setup, ctx, counters, skipped, &mut gathered)
+            let keep = cache && keep_list;
+            gather::gather(
+                snapshot,
+                &setup,
+                ctx,
+                counters,
+                skipped,
+                keep,
+                &mut gathered,
+            )
         }
         Gathering::BruteForce => gather::gather_brute_force(snapshot, &setup, ctx, &mut gathered),
     }
@@ -1049,6 +1063,7 @@ fn run(
         ctx,
         counters,
         gathering,
+        true,
         out,
         &mut hovered,
     );
@@ -1136,6 +1151,7 @@ fn run_ray(
             ctx,
             counters,
             gathering,
+            false,
             &mut found,
             &mut hovered,
         );

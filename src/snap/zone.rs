@@ -76,7 +76,7 @@ pub(crate) struct ZoneKey {
 }
 
 impl ZoneKey {
-    fn of(snapshot: &Snapshot, setup: &Setup, ctx: &SnapContext) -> Self {
+    pub(crate) fn of(snapshot: &Snapshot, setup: &Setup, ctx: &SnapContext) -> Self {
         Self {
             scene: snapshot.scene_serial(),
             commit: snapshot.commit_number(),
@@ -137,7 +137,12 @@ impl ZoneState {
         };
     }
 
-    /// Tracks the cursor's step length (for the measurement cap).
+    /// The cursor's recent step length (a moving average).
+    pub(crate) fn step(&self) -> f64 {
+        self.step
+    }
+
+    /// Tracks the cursor's step length (for the measurement cap and the kept list's skin).
     pub(crate) fn moved_to(&mut self, position: DVec3) {
         if let Some(last) = self.last_position {
             let d = last.distance(position);

@@ -1,0 +1,520 @@
+//! The kept gather list: the primitives within a *skin* beyond the gather radius of a centre,
+//! kept in the [`SnapContext`] as a neighbour list is in molecular dynamics.
+//!
+//! While a later snap's gather ball (its position plus the gather radius) stays inside the
+//! kept reach of the centre, everything the ball can hold is in the list, so the snap runs
+//! only the exact per-primitive tests on the kept primitives instead of walking the trees.
+//! The list holds mesh-frame indices (vertex and segment ends, face-tree slots, feature-tree
+//! leaves), and each snap derives the query-frame values with the same arithmetic as a fresh
+//! gather; after the canonical sort the gathered lists are identical to a fresh gather's. The
+//! same holds for the segments near the working plane's normal line through the cursor
+//! (apparent intersections), whose reach is measured in the plane.
+//!
+//! The skin follows the cursor's recent step length, so a list lasts a few snaps; a cursor
+//! moving too fast for a list to pay gathers fresh. A list is dropped when the snapshot, the
+//! object mask, the circle data or the modes' needs change (the neutral zone's key).
+
+use std::sync::Arc;
+
+use glam::DVec3;
+
+use super::candidates::Setup;
+use super::context::SnapContext;
+use super::features::MeshFeatures;
+use super::gather::{
+    GSegment, GVertex, Gathered, ball_objects, exact, gather_triangle, objects_meeting, prune,
+    region_request,
+};
+use super::zone::{Kinds, ZoneKey};
+use crate::bvh::{SegmentRef, TraversalCounters, line_meets_box};
+use crate::query::{ObjectFrame, PickRequest, QueryFrame};
+use crate::scene::{ObjectInstance, Snapshot};
+
+/// The skin is this many recent cursor steps ...
+const SKIN_STEPS: f64 = 4.0;
+/// ... but at least this many gather radii (a resting cursor keeps its list) ...
+const MIN_SKIN_RADII: f64 = 0.25;
+/// ... and a cursor whose skin would exceed this many gather radii gathers fresh.
+const MAX_SKIN_RADII: f64 = 2.0;
+
+/// The kept lists of a context.
+#[derive(Debug, Default)]
+pub(crate) struct KeptGather {
+    ball: Option<KeptBall>,
+    line: Option<KeptLine>,
+    /// Buffers of dropped lists, reused by the next ones.
+    spare: Spare,
+}
+
+#[derive(Debug, Default)]
+struct Spare {
+    objects: Vec<KeptObject>,
+    segments: Vec<Vec<SegmentRef>>,
+    slots: Vec<u32>,
+    walk: Vec<u32>,
+}
+
+impl Spare {
+    fn object(&mut self, slot: u32, features: Option<Arc<MeshFeatures>>) -> KeptObject {
+        match self.objects.pop() {
+            Some(mut o) => {
+                o.slot = slot;
+                o.features = features;
+                o.vertices.clear();
+                o.segments.clear();
+                o.triangles.clear();
+                o.feature_leaves = None;
+                o
+            }
+            None => KeptObject {
+                slot,
+                features,
+                vertices: Vec::new(),
+                segments: Vec::new(),
+                triangles: Vec::new(),
+                feature_leaves: None,
+            },
+        }
+    }
+
+    fn keep_ball(&mut self, ball: Option<KeptBall>) -> Vec<KeptObject> {
+        match ball {
+            Some(mut b) => {
+                self.objects.append(&mut b.objects);
+                b.objects
+            }
+            None => Vec::new(),
+        }
+    }
+
+    fn keep_line(&mut self, line: Option<KeptLine>) -> Vec<(u32, Vec<SegmentRef>)> {
+        match line {
+            Some(mut l) => {
+                self.segments.extend(l.objects.drain(..).map(|(_, mut v)| {
+                    v.clear();
+                    v
+                }));
+                l.objects
+            }
+            None => Vec::new(),
+        }
+    }
+}
+
+/// What lies within `reach` of `centre` (the search around the cursor).
+#[derive(Debug)]
+struct KeptBall {
+    centre: DVec3,
+    reach: f64,
+    key: ZoneKey,
+    kinds: Kinds,
+    /// By slot.
+    objects: Vec<KeptObject>,
+}
+
+/// One object's primitives within the kept reach.
+#[derive(Debug)]
+pub(super) struct KeptObject {
+    slot: u32,
+    /// The features the feature leaves index (when features or segments are needed).
+    features: Option<Arc<MeshFeatures>>,
+    vertices: Vec<u32>,
+    segments: Vec<SegmentRef>,
+    /// Face-tree slots.
+    triangles: Vec<u32>,
+    /// Feature-tree leaves whose box comes within the reach; `None` when the tree's boxes are
+    /// not nested (then a leaf's own test does not decide whether a walk reaches it).
+    feature_leaves: Option<Vec<FeatureLeaf>>,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct FeatureLeaf {
+    lo: DVec3,
+    hi: DVec3,
+    first: u32,
+    count: u32,
+}
+
+/// The segments whose projection onto the working plane comes within `reach` of the centre's
+/// projection.
+#[derive(Debug)]
+struct KeptLine {
+    centre: DVec3,
+    normal: DVec3,
+    reach: f64,
+    key: ZoneKey,
+    /// By slot.
+    objects: Vec<(u32, Vec<SegmentRef>)>,
+}
+
+/// The skin for a gather radius `r` after recent steps of `step`, if a list pays.
+fn skin(step: f64, r: f64) -> Option<f64> {
+    let s = (SKIN_STEPS * step).max(MIN_SKIN_RADII * r);
+    (s <= MAX_SKIN_RADII * r).then_some(s)
+}
+
+/// How far beyond the reach an object's primitives are kept: covers the rounding of the exact
+/// tests at the centre and at later positions (both relative to the world coordinates
+/// involved), with a wide margin.
+fn margin(instance: &ObjectInstance, centre: DVec3, reach: f64) -> f64 {
+    let world = instance
+        .world_min
+        .abs()
+        .max(instance.world_max.abs())
+        .max_element();
+    1e-9 * (reach + centre.abs().max_element() + world)
+}
+
+/// `d` projected onto the plane with unit normal `n`.
+fn flat(d: DVec3, n: DVec3) -> DVec3 {
+    d - n * d.dot(n)
+}
+
+impl KeptGather {
+    pub(crate) fn forget(&mut self) {
+        *self = Self::default();
+    }
+
+    /// Makes the lists valid for this snap where they are needed: keeps a list whose reach
+    /// covers the gather, else gathers a new one (when a list pays at the cursor's recent
+    /// step) or drops it.
+    pub(super) fn prepare(
+        &mut self,
+        snapshot: &Snapshot,
+        setup: &Setup,
+        ctx: &mut SnapContext,
+        counters: &mut TraversalCounters,
+        search_ball: bool,
+    ) {
+        let key = ZoneKey::of(snapshot, setup, ctx);
+        let step = ctx.zone.step();
+        if setup.need_region && search_ball {
+            let kinds = Kinds::of(setup);
+            let r = setup.gather_radius;
+            let valid = self.ball.as_ref().is_some_and(|b| {
+                b.key == key && b.kinds == kinds && b.centre.distance(setup.position) + r <= b.reach
+            });
+            if !valid {
+                let objects = self.spare.keep_ball(self.ball.take());
+                self.ball = skin(step, r).map(|s| {
+                    let spare = &mut self.spare;
+                    build_ball(
+                        snapshot,
+                        setup,
+                        ctx,
+                        counters,
+                        key,
+                        kinds,
+                        r + s,
+                        objects,
+                        spare,
+                    )
+                });
+            }
+        }
+        if let Some(n) = setup.line_normal() {
+            let r = setup.radius;
+            let valid = self.line.as_ref().is_some_and(|l| {
+                l.key == key
+                    && l.normal == n
+                    && flat(setup.position - l.centre, n).length() + r <= l.reach
+            });
+            if !valid {
+                let objects = self.spare.keep_line(self.line.take());
+                self.line = skin(step, r).map(|s| {
+                    let spare = &mut self.spare;
+                    build_line(snapshot, setup, counters, key, n, r + s, objects, spare)
+                });
+            }
+        }
+    }
+
+    /// The kept ball primitives of an object whose features are `features` (the list was
+    /// made valid for the ball by [`KeptGather::prepare`]).
+    pub(super) fn ball_object(
+        &self,
+        slot: u32,
+        features: Option<&Arc<MeshFeatures>>,
+    ) -> Option<&KeptObject> {
+        let ball = self.ball.as_ref()?;
+        let i = ball.objects.binary_search_by_key(&slot, |o| o.slot).ok()?;
+        let o = &ball.objects[i];
+        let same = match (&o.features, features) {
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+            (None, None) => true,
+            _ => false,
+        };
+        same.then_some(o)
+    }
+
+    /// The kept line segments of an object.
+    pub(super) fn line_object(&self, slot: u32) -> Option<&[SegmentRef]> {
+        let line = self.line.as_ref()?;
+        let i = line.objects.binary_search_by_key(&slot, |o| o.0).ok()?;
+        Some(&line.objects[i].1)
+    }
+}
+
+/// An object seen from `centre` with a region of radius `reach`.
+fn object_frame<'a>(instance: &'a ObjectInstance, setup: &Setup, reach: f64) -> ObjectFrame<'a> {
+    let request = PickRequest {
+        pick_distance: reach,
+        ..region_request(setup)
+    };
+    ObjectFrame::new(instance, &QueryFrame::new(&request, setup.position))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn build_ball(
+    snapshot: &Snapshot,
+    setup: &Setup,
+    ctx: &mut SnapContext,
+    counters: &mut TraversalCounters,
+    key: ZoneKey,
+    kinds: Kinds,
+    reach: f64,
+    mut objects: Vec<KeptObject>,
+    spare: &mut Spare,
+) -> KeptBall {
+    let mut slots = std::mem::take(&mut spare.slots);
+    let mut walk = std::mem::take(&mut spare.walk);
+    slots.clear();
+    ball_objects(snapshot, setup, reach, counters, &mut slots);
+    slots.sort_unstable();
+    for &slot in &slots {
+        let instance = snapshot.slot(slot).expect("gathered slots are live");
+        let features = (setup.need_features || setup.need_segments).then(|| ctx.features(instance));
+        let r = reach + margin(instance, setup.position, reach);
+        let object = object_frame(instance, setup, r);
+        let trees = &instance.mesh.trees;
+        let region = object.region_query();
+        let mut kept = spare.object(slot, features.clone());
+        if setup.need_vertices {
+            let mut key = prune(r);
+            trees
+                .vertices
+                .walk_region(&region, &mut key, counters, |first, n, _| {
+                    for &v in &trees.vertex_points[first..first + n] {
+                        if exact::vertex(object.vertex(v), r) {
+                            kept.vertices.push(v);
+                        }
+                    }
+                });
+        }
+        if setup.need_segments {
+            let mut key = prune(r);
+            trees
+                .edges
+                .walk_region(&region, &mut key, counters, |first, n, _| {
+                    for s in &trees.edge_segments[first..first + n] {
+                        if exact::segment(object.vertex(s.a), object.vertex(s.b), r).is_some() {
+                            kept.segments.push(*s);
+                        }
+                    }
+                });
+        }
+        if setup.need_faces {
+            let mut key = prune(r);
+            trees
+                .faces
+                .walk_region(&region, &mut key, counters, |first, n, _| {
+                    for i in first..first + n {
+                        let c = trees.face_corners[i];
+                        let (a, b, cc) = (
+                            object.vertex(c[0]),
+                            object.vertex(c[1]),
+                            object.vertex(c[2]),
+                        );
+                        if exact::triangle(a, b, cc, r).is_some() {
+                            kept.triangles.push(i as u32);
+                        }
+                    }
+                });
+        }
+        if setup.need_features {
+            let features = features.as_ref().expect("features are needed");
+            kept.feature_leaves = features.nested.then(|| {
+                let mut leaves = kept.feature_leaves.take().unwrap_or_default();
+                feature_leaves(&object, features, r, counters, &mut leaves, &mut walk);
+                leaves
+            });
+        }
+        objects.push(kept);
+    }
+    spare.slots = slots;
+    spare.walk = walk;
+    KeptBall {
+        centre: setup.position,
+        reach,
+        key,
+        kinds,
+        objects,
+    }
+}
+
+/// The leaves of the feature tree a region walk of radius `r` reaches (replace `leaves`;
+/// `stack` is a buffer).
+fn feature_leaves(
+    object: &ObjectFrame<'_>,
+    features: &MeshFeatures,
+    r: f64,
+    counters: &mut TraversalCounters,
+    leaves: &mut Vec<FeatureLeaf>,
+    stack: &mut Vec<u32>,
+) {
+    let nodes = &features.tree.nodes;
+    leaves.clear();
+    let limit = prune(r);
+    let node_box = |i: u32| {
+        let n = &nodes[i as usize];
+        (n.aabb.min.as_dvec3(), n.aabb.max.as_dvec3())
+    };
+    let passes = |lo: DVec3, hi: DVec3| {
+        let b = object.region_bound(lo, hi);
+        b != f64::INFINITY && b <= limit
+    };
+    if nodes.is_empty() {
+        return;
+    }
+    stack.clear();
+    stack.push(0);
+    while let Some(i) = stack.pop() {
+        counters.nodes_visited += 1;
+        let (lo, hi) = node_box(i);
+        if !passes(lo, hi) {
+            continue;
+        }
+        let node = &nodes[i as usize];
+        if node.is_leaf() {
+            leaves.push(FeatureLeaf {
+                lo,
+                hi,
+                first: node.first_index,
+                count: node.prim_count,
+            });
+        } else {
+            stack.push(node.first_index);
+            stack.push(node.first_index + 1);
+        }
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn build_line(
+    snapshot: &Snapshot,
+    setup: &Setup,
+    counters: &mut TraversalCounters,
+    key: ZoneKey,
+    n: DVec3,
+    reach: f64,
+    mut objects: Vec<(u32, Vec<SegmentRef>)>,
+    spare: &mut Spare,
+) -> KeptLine {
+    let (o, inv) = (setup.position, n.recip());
+    let wide = reach * (1.0 + 1e-6);
+    let mut slots = std::mem::take(&mut spare.slots);
+    slots.clear();
+    objects_meeting(snapshot, setup, counters, &mut slots, |lo, hi| {
+        line_meets_box(o, inv, lo - wide, hi + wide)
+    });
+    slots.sort_unstable();
+    for &slot in &slots {
+        let instance = snapshot.slot(slot).expect("gathered slots are live");
+        let r = reach + margin(instance, setup.position, reach);
+        let object = object_frame(instance, setup, r);
+        let mut kept = spare.segments.pop().unwrap_or_default();
+        super::gather::walk_line(instance, &object, n, r, counters, |s| {
+            if exact::segment_near_normal_line(object.vertex(s.a), object.vertex(s.b), n, r) {
+                kept.push(*s);
+            }
+        });
+        objects.push((slot, kept));
+    }
+    spare.slots = slots;
+    KeptLine {
+        centre: setup.position,
+        normal: n,
+        reach,
+        key,
+        objects,
+    }
+}
+
+/// [`super::gather`]'s search around the cursor for one object, from its kept primitives:
+/// the same exact tests on the same query-frame values.
+pub(super) fn gather_object(
+    object: &ObjectFrame<'_>,
+    obj: u32,
+    setup: &Setup,
+    kept: &KeptObject,
+    counters: &mut TraversalCounters,
+    out: &mut Gathered,
+) {
+    let r = setup.gather_radius;
+    if setup.need_vertices {
+        counters.exact_tests += kept.vertices.len() as u64;
+        for &v in &kept.vertices {
+            let q = object.vertex(v);
+            if exact::vertex(q, r) {
+                out.vertices.push(GVertex { obj, vertex: v, q });
+            }
+        }
+    }
+    if setup.need_segments {
+        counters.exact_tests += kept.segments.len() as u64;
+        for s in &kept.segments {
+            let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+            if let Some(near) = exact::segment(a, b, r) {
+                out.segments.push(GSegment::of(obj, s, a, b).near(near));
+            }
+        }
+    }
+    if setup.need_faces {
+        counters.exact_tests += kept.triangles.len() as u64;
+        for &i in &kept.triangles {
+            gather_triangle(object, obj, i as usize, r, out);
+        }
+    }
+    if setup.need_features {
+        match &kept.feature_leaves {
+            Some(leaves) => {
+                let limit = prune(r);
+                for leaf in leaves {
+                    counters.nodes_visited += 1;
+                    let b = object.region_bound(leaf.lo, leaf.hi);
+                    if b != f64::INFINITY && b <= limit {
+                        counters.exact_tests += leaf.count as u64;
+                        for i in leaf.first..leaf.first + leaf.count {
+                            out.features
+                                .push(super::gather::GFeature { obj, feature: i });
+                        }
+                    }
+                }
+            }
+            None => {
+                let features = kept.features.as_ref().expect("features are needed");
+                super::gather::gather_features(object, obj, setup, features, counters, out);
+            }
+        }
+    }
+}
+
+/// [`super::gather`]'s segments near the working plane's normal line for one object, from
+/// its kept segments.
+pub(super) fn gather_line(
+    object: &ObjectFrame<'_>,
+    obj: u32,
+    n: DVec3,
+    r: f64,
+    kept: &[SegmentRef],
+    counters: &mut TraversalCounters,
+    out: &mut Gathered,
+) {
+    counters.exact_tests += kept.len() as u64;
+    for s in kept {
+        let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+        if exact::segment_near_normal_line(a, b, n, r) {
+            out.line_segments.push(GSegment::of(obj, s, a, b));
+        }
+    }
+}
