@@ -331,11 +331,17 @@ fn build_ball(
                     }
                 });
         }
+        // In canonical order, so a snap's gathered lists come out sorted.
+        kept.vertices.sort_unstable();
+        kept.segments.sort_unstable_by_key(|s| (s.edge, s.segment));
+        kept.triangles
+            .sort_unstable_by_key(|&i| trees.face_triangles[i as usize]);
         if setup.need_features {
             let features = features.as_ref().expect("features are needed");
             kept.feature_leaves = features.nested.then(|| {
                 let mut leaves = kept.feature_leaves.take().unwrap_or_default();
                 feature_leaves(&object, features, r, counters, &mut leaves, &mut walk);
+                leaves.sort_unstable_by_key(|l| l.first);
                 leaves
             });
         }

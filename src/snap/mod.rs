@@ -920,6 +920,42 @@ pub fn rank_candidates(policy: &RankingPolicy, candidates: &mut [SnapCandidate])
     }
 }
 
+/// What [`rank_candidates`] decides about the winner alone, for a snap that reports only the
+/// winner: the winner (the first of the least candidates, as the stable sort keeps it) goes
+/// to the front with its rule against the runner-up (the first of the least of the others),
+/// which goes second; the others stay unranked.
+fn rank_winner(policy: &RankingPolicy, candidates: &mut [SnapCandidate]) {
+    let least = |skip: Option<usize>| {
+        let mut best: Option<usize> = None;
+        for (i, c) in candidates.iter().enumerate() {
+            if Some(i) == skip {
+                continue;
+            }
+            if best.is_none_or(|b| compare_candidates(policy, c, &candidates[b]).0.is_lt()) {
+                best = Some(i);
+            }
+        }
+        best
+    };
+    let Some(first) = least(None) else {
+        return;
+    };
+    let second = least(Some(first));
+    candidates.swap(0, first);
+    if let Some(mut second) = second {
+        if second == 0 {
+            second = first;
+        }
+        candidates.swap(1, second);
+    }
+    candidates[0].winner = true;
+    candidates[0].rule = if candidates.len() == 1 {
+        SnapRule::OnlyCandidate
+    } else {
+        compare_candidates(policy, &candidates[0], &candidates[1]).1
+    };
+}
+
 /// The identity of a candidate for hysteresis: the same mode on the same entities.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub(crate) struct SnapIdentity {
@@ -1038,7 +1074,8 @@ fn collect(
     }
 }
 
-/// The shared procedure: gather, generate, rank, update the context state.
+/// The shared procedure: gather, generate, rank (every candidate with `rank_all`, else the
+/// winner alone), update the context state.
 #[allow(clippy::too_many_arguments)]
 fn run(
     snapshot: &Snapshot,
@@ -1048,6 +1085,7 @@ fn run(
     counters: &mut crate::bvh::TraversalCounters,
     gathering: Gathering,
     update_state: bool,
+    rank_all: bool,
     out: &mut Vec<SnapCandidate>,
 ) -> Result<Option<Snap>> {
     crate::query::check_position(position, "snap")?;
@@ -1071,7 +1109,11 @@ fn run(
         priority: desc.priority,
         hysteresis_margin: tolerance * desc.hysteresis,
     };
-    rank_candidates(&policy, out);
+    if rank_all {
+        rank_candidates(&policy, out);
+    } else {
+        rank_winner(&policy, out);
+    }
     let result = out.first().map(|w| {
         to_snap(desc, w, position, tolerance, out.len(), |p| {
             p.distance(position)
@@ -1209,6 +1251,8 @@ pub fn snap(
         counters,
         Gathering::Accelerated { cache },
         true,
+        // Only the winner is reported: the rest of the ranking is not needed.
+        false,
         &mut out,
     );
     ctx.candidates = out;
@@ -1238,6 +1282,7 @@ pub fn snap_candidates(
         counters,
         Gathering::Accelerated { cache },
         false,
+        true,
         out,
     )
 }
@@ -1266,6 +1311,7 @@ pub fn snap_brute_force(
         &mut counters,
         Gathering::BruteForce,
         update_state,
+        true,
         out,
     )
 }
