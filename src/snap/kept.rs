@@ -22,7 +22,7 @@ use super::candidates::Setup;
 use super::context::SnapContext;
 use super::features::MeshFeatures;
 use super::gather::{
-    GSegment, GVertex, Gathered, ball_objects, exact, gather_triangle, objects_meeting, prune,
+    GSegment, GTriangle, GVertex, Gathered, ball_objects, exact, objects_meeting, prune,
     region_request,
 };
 use super::zone::{Kinds, ZoneKey};
@@ -120,11 +120,19 @@ pub(super) struct KeptObject {
     features: Option<Arc<MeshFeatures>>,
     vertices: Vec<u32>,
     segments: Vec<SegmentRef>,
-    /// Face-tree slots.
-    triangles: Vec<u32>,
+    triangles: Vec<KeptTriangle>,
     /// Feature-tree leaves whose box comes within the reach; `None` when the tree's boxes are
     /// not nested (then a leaf's own test does not decide whether a walk reaches it).
     feature_leaves: Option<Vec<FeatureLeaf>>,
+}
+
+/// A triangle with its corners in mesh storage coordinates, so a snap maps them without
+/// looking them up in the mesh (the same values the mesh lookup gives).
+#[derive(Clone, Copy, Debug)]
+struct KeptTriangle {
+    triangle: u32,
+    face: u32,
+    corners: [DVec3; 3],
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -326,7 +334,13 @@ fn build_ball(
                             object.vertex(c[2]),
                         );
                         if exact::triangle(a, b, cc, r).is_some() {
-                            kept.triangles.push(i as u32);
+                            let triangle = trees.face_triangles[i];
+                            let mesh = &instance.mesh;
+                            kept.triangles.push(KeptTriangle {
+                                triangle,
+                                face: mesh.topology.triangle_faces[triangle as usize],
+                                corners: c.map(|k| mesh.positions[k as usize].as_dvec3()),
+                            });
                         }
                     }
                 });
@@ -334,8 +348,7 @@ fn build_ball(
         // In canonical order, so a snap's gathered lists come out sorted.
         kept.vertices.sort_unstable();
         kept.segments.sort_unstable_by_key(|s| (s.edge, s.segment));
-        kept.triangles
-            .sort_unstable_by_key(|&i| trees.face_triangles[i as usize]);
+        kept.triangles.sort_unstable_by_key(|t| t.triangle);
         if setup.need_features {
             let features = features.as_ref().expect("features are needed");
             kept.feature_leaves = features.nested.then(|| {
@@ -477,8 +490,20 @@ pub(super) fn gather_object(
     }
     if setup.need_faces {
         counters.exact_tests += kept.triangles.len() as u64;
-        for &i in &kept.triangles {
-            gather_triangle(object, obj, i as usize, r, out);
+        // As `gather_triangle`, with the corners at hand.
+        for t in &kept.triangles {
+            let [a, b, c] = t.corners.map(|p| object.to_query.transform_point3(p));
+            if let Some(q) = exact::triangle(a, b, c, r) {
+                out.triangles.push(GTriangle {
+                    obj,
+                    triangle: t.triangle,
+                    face: t.face,
+                    a,
+                    b,
+                    c,
+                    q,
+                });
+            }
         }
     }
     if setup.need_features {
