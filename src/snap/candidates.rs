@@ -894,11 +894,13 @@ pub(crate) fn generate(
                 near = Some((d, q, t.triangle, n));
             }
             if let Some(r) = setup.reference {
-                if n != DVec3::ZERO {
-                    let foot = r - n * (r - t.a).dot(n);
+                let foot = r - n * (r - t.a).dot(n);
+                let df = foot.length();
+                // A foot out of range is never offered, and skipping it cannot make another
+                // triangle's foot the nearest: only feet in range need the on-triangle test.
+                if n != DVec3::ZERO && sink.in_range(SnapMode::Perpendicular, foot) {
                     let (on, _) = geom::closest_point_on_triangle(foot, t.a, t.b, t.c);
                     let size = (t.b - t.a).length() + (t.c - t.a).length();
-                    let df = foot.length();
                     if on.distance(foot) <= 1e-9 * size
                         && foot.distance(r) > 1e-9 * setup.tolerance.max(f64::MIN_POSITIVE)
                         && perp.is_none_or(|x| df < x.0)
