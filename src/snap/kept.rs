@@ -255,6 +255,18 @@ impl KeptGather {
         same.then_some(o)
     }
 
+    /// Whether a kept ball list holds any primitive.
+    pub(super) fn ball_holds_primitives(&self) -> bool {
+        self.ball.as_ref().is_some_and(|b| {
+            b.objects.iter().any(|o| {
+                !(o.vertices.is_empty()
+                    && o.segments.is_empty()
+                    && o.triangles.is_empty()
+                    && o.feature_leaves.as_ref().is_some_and(|l| l.is_empty()))
+            })
+        })
+    }
+
     /// The kept line segments of an object.
     pub(super) fn line_object(&self, slot: u32) -> Option<&[SegmentRef]> {
         let line = self.line.as_ref()?;

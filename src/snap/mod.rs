@@ -1069,7 +1069,11 @@ fn collect(
     let first = out.len();
     candidates::generate(snapshot, &setup, ctx, &gathered, out, hovered);
     ctx.gathered = gathered;
-    if cached && !skipped && !out[first..].iter().any(zone::from_ball) {
+    // A kept list with primitives near the cursor answers the search around it for little,
+    // and a zone could only be small there: measure one where the kept list is empty or
+    // missing.
+    let near_kept = keep_list && ctx.kept.ball_holds_primitives();
+    if cached && !skipped && !near_kept && !out[first..].iter().any(zone::from_ball) {
         zone::measure(snapshot, &setup, ctx, counters);
     }
 }
