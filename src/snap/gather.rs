@@ -230,17 +230,18 @@ pub(super) fn objects_meeting(
     });
 }
 
-/// Slots of the needed objects whose world boxes come within `r` of the cursor, found through
+/// Slots of the needed objects whose world boxes come within `r` of `centre`, found through
 /// the object tree (appended to `slots`).
 pub(super) fn ball_objects(
     snapshot: &Snapshot,
     setup: &Setup,
+    centre: DVec3,
     r: f64,
     counters: &mut TraversalCounters,
     slots: &mut Vec<u32>,
 ) {
     let tree = &snapshot.tree;
-    let (lo_w, hi_w) = (setup.position - r, setup.position + r);
+    let (lo_w, hi_w) = (centre - r, centre + r);
     let mut key = prune(r);
     traverse(
         &tree.tree,
@@ -248,7 +249,7 @@ pub(super) fn ball_objects(
         counters,
         |lo, hi| {
             if boxes_overlap(lo, hi, lo_w, hi_w) {
-                geom::distance_squared_point_aabb(setup.position, lo, hi)
+                geom::distance_squared_point_aabb(centre, lo, hi)
             } else {
                 f64::INFINITY
             }
@@ -263,7 +264,7 @@ pub(super) fn ball_objects(
                     continue;
                 }
                 let d = geom::distance_squared_point_aabb(
-                    setup.position,
+                    centre,
                     instance.world_min,
                     instance.world_max,
                 );
@@ -302,7 +303,7 @@ pub(crate) fn gather(
         v.clear();
     }
     if setup.need_region && !skip_ball {
-        ball_objects(snapshot, setup, r, counters, &mut slots);
+        ball_objects(snapshot, setup, setup.position, r, counters, &mut slots);
     }
     if let Some(n) = setup.line_normal() {
         let (rr, o, inv) = (setup.radius, setup.position, n.recip());

@@ -10,7 +10,8 @@
 //! same holds for the segments near the working plane's normal line through the cursor
 //! (apparent intersections), whose reach is measured in the plane.
 //!
-//! The skin follows the cursor's recent step length, so a list lasts a few snaps; a cursor
+//! The skin follows the cursor's recent step length, so a list lasts a few snaps (a new list
+//! is centred ahead of a cursor moving straight, which it then crosses); a cursor
 //! moving too fast for a list to pay gathers fresh. A list is dropped when the snapshot, the
 //! object mask, the circle data or the modes' needs change (the neutral zone's key).
 
@@ -42,6 +43,9 @@ const MAX_SKIN_RADII: f64 = 2.0;
 pub(crate) struct KeptGather {
     ball: Option<KeptBall>,
     line: Option<KeptLine>,
+    /// The cursor at the previous snap, and a moving average of its displacements.
+    last_position: Option<DVec3>,
+    drift: DVec3,
     /// Buffers of dropped lists, reused by the next ones.
     spare: Spare,
 }
@@ -196,43 +200,73 @@ impl KeptGather {
     ) {
         let key = ZoneKey::of(snapshot, setup, ctx);
         let step = ctx.zone.step();
+        let p = setup.position;
+        if let Some(last) = self.last_position {
+            self.drift = 0.75 * self.drift + 0.25 * (p - last);
+        }
+        self.last_position = Some(p);
+        // A new list is centred ahead of the cursor, as far as its recent motion is straight
+        // (the mean displacement over the mean step length): a cursor moving on then crosses
+        // the whole list, which lasts about twice as long as one centred on the cursor.
+        let straight = if step > 0.0 {
+            (self.drift.length() / step).min(1.0)
+        } else {
+            0.0
+        };
+        let ahead = |skin: f64| p + self.drift.normalize_or_zero() * (skin * straight * 0.99);
         if setup.need_region && search_ball {
             let kinds = Kinds::of(setup);
             let r = setup.gather_radius;
-            let valid = self.ball.as_ref().is_some_and(|b| {
-                b.key == key && b.kinds == kinds && b.centre.distance(setup.position) + r <= b.reach
-            });
-            if !valid {
+            let valid = |b: &KeptBall| {
+                b.key == key && b.kinds == kinds && b.centre.distance(p) + r <= b.reach
+            };
+            if !self.ball.as_ref().is_some_and(valid) {
                 let objects = self.spare.keep_ball(self.ball.take());
-                self.ball = skin(step, r).map(|s| {
-                    let spare = &mut self.spare;
-                    build_ball(
-                        snapshot,
-                        setup,
-                        ctx,
-                        counters,
-                        key,
-                        kinds,
-                        r + s,
-                        objects,
-                        spare,
-                    )
-                });
+                self.ball = skin(step, r)
+                    .map(|s| {
+                        let spare = &mut self.spare;
+                        let centre = ahead(s);
+                        build_ball(
+                            snapshot,
+                            setup,
+                            ctx,
+                            counters,
+                            key,
+                            kinds,
+                            centre,
+                            r + s,
+                            objects,
+                            spare,
+                        )
+                    })
+                    // (Rounding could leave the cursor just outside: then it gathers fresh.)
+                    .filter(valid);
             }
         }
         if let Some(n) = setup.line_normal() {
             let r = setup.radius;
-            let valid = self.line.as_ref().is_some_and(|l| {
-                l.key == key
-                    && l.normal == n
-                    && flat(setup.position - l.centre, n).length() + r <= l.reach
-            });
-            if !valid {
+            let valid = |l: &KeptLine| {
+                l.key == key && l.normal == n && flat(p - l.centre, n).length() + r <= l.reach
+            };
+            if !self.line.as_ref().is_some_and(valid) {
                 let objects = self.spare.keep_line(self.line.take());
-                self.line = skin(step, r).map(|s| {
-                    let spare = &mut self.spare;
-                    build_line(snapshot, setup, counters, key, n, r + s, objects, spare)
-                });
+                self.line = skin(step, r)
+                    .map(|s| {
+                        let spare = &mut self.spare;
+                        let centre = ahead(s);
+                        build_line(
+                            snapshot,
+                            setup,
+                            counters,
+                            key,
+                            n,
+                            centre,
+                            r + s,
+                            objects,
+                            spare,
+                        )
+                    })
+                    .filter(valid);
             }
         }
     }
@@ -276,12 +310,17 @@ impl KeptGather {
 }
 
 /// An object seen from `centre` with a region of radius `reach`.
-fn object_frame<'a>(instance: &'a ObjectInstance, setup: &Setup, reach: f64) -> ObjectFrame<'a> {
+fn object_frame<'a>(
+    instance: &'a ObjectInstance,
+    setup: &Setup,
+    centre: DVec3,
+    reach: f64,
+) -> ObjectFrame<'a> {
     let request = PickRequest {
         pick_distance: reach,
         ..region_request(setup)
     };
-    ObjectFrame::new(instance, &QueryFrame::new(&request, setup.position))
+    ObjectFrame::new(instance, &QueryFrame::new(&request, centre))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -292,6 +331,7 @@ fn build_ball(
     counters: &mut TraversalCounters,
     key: ZoneKey,
     kinds: Kinds,
+    centre: DVec3,
     reach: f64,
     mut objects: Vec<KeptObject>,
     spare: &mut Spare,
@@ -299,13 +339,13 @@ fn build_ball(
     let mut slots = std::mem::take(&mut spare.slots);
     let mut walk = std::mem::take(&mut spare.walk);
     slots.clear();
-    ball_objects(snapshot, setup, reach, counters, &mut slots);
+    ball_objects(snapshot, setup, centre, reach, counters, &mut slots);
     slots.sort_unstable();
     for &slot in &slots {
         let instance = snapshot.slot(slot).expect("gathered slots are live");
         let features = (setup.need_features || setup.need_segments).then(|| ctx.features(instance));
-        let r = reach + margin(instance, setup.position, reach);
-        let object = object_frame(instance, setup, r);
+        let r = reach + margin(instance, centre, reach);
+        let object = object_frame(instance, setup, centre, r);
         let trees = &instance.mesh.trees;
         let region = object.region_query();
         let mut kept = spare.object(slot, features.clone());
@@ -375,7 +415,7 @@ fn build_ball(
     spare.slots = slots;
     spare.walk = walk;
     KeptBall {
-        centre: setup.position,
+        centre,
         reach,
         key,
         kinds,
@@ -437,11 +477,12 @@ fn build_line(
     counters: &mut TraversalCounters,
     key: ZoneKey,
     n: DVec3,
+    centre: DVec3,
     reach: f64,
     mut objects: Vec<(u32, Vec<SegmentRef>)>,
     spare: &mut Spare,
 ) -> KeptLine {
-    let (o, inv) = (setup.position, n.recip());
+    let (o, inv) = (centre, n.recip());
     let wide = reach * (1.0 + 1e-6);
     let mut slots = std::mem::take(&mut spare.slots);
     slots.clear();
@@ -451,8 +492,8 @@ fn build_line(
     slots.sort_unstable();
     for &slot in &slots {
         let instance = snapshot.slot(slot).expect("gathered slots are live");
-        let r = reach + margin(instance, setup.position, reach);
-        let object = object_frame(instance, setup, r);
+        let r = reach + margin(instance, centre, reach);
+        let object = object_frame(instance, setup, centre, r);
         let mut kept = spare.segments.pop().unwrap_or_default();
         super::gather::walk_line(instance, &object, n, r, counters, |s| {
             if exact::segment_near_normal_line(object.vertex(s.a), object.vertex(s.b), n, r) {
@@ -463,7 +504,7 @@ fn build_line(
     }
     spare.slots = slots;
     KeptLine {
-        centre: setup.position,
+        centre,
         normal: n,
         reach,
         key,
