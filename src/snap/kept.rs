@@ -31,8 +31,9 @@ use crate::bvh::{SegmentRef, TraversalCounters, line_meets_box};
 use crate::query::{ObjectFrame, PickRequest, QueryFrame};
 use crate::scene::{ObjectInstance, Snapshot};
 
-/// The skin is this many recent cursor steps ...
-const SKIN_STEPS: f64 = 4.0;
+/// The skin is this many recent cursor steps (a list centred ahead lasts about twice as many
+/// snaps; a wider skin costs more exact tests per snap than the walks it saves) ...
+const SKIN_STEPS: f64 = 3.0;
 /// ... but at least this many gather radii (a resting cursor keeps its list) ...
 const MIN_SKIN_RADII: f64 = 0.25;
 /// ... and a cursor whose skin would exceed this many gather radii gathers fresh.
