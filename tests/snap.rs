@@ -1926,7 +1926,7 @@ fn cursor_move_strategy() -> impl Strategy<Value = DVec3> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(ProptestConfig::with_cases(256))]
 
     /// A context that keeps its gather lists (and neutral zone) from snap to snap, driven along
     /// a cursor path with scene and context edits between the steps, snaps exactly as the
@@ -1937,8 +1937,8 @@ proptest! {
         scene_desc in scene_strategy(),
         desc in desc_strategy(),
         start in near_grid_point(),
-        moves in prop::collection::vec(cursor_move_strategy(), 10..60),
-        edits in prop::collection::vec((0usize..60, 0u8..6, -0.2f64..0.2), 0..4),
+        moves in prop::collection::vec(cursor_move_strategy(), 10..40),
+        edits in prop::collection::vec((0usize..40, 0u8..7, -0.2f64..0.2), 1..6),
     ) {
         let Some((mut scene, objects)) = build(&scene_desc) else {
             return Ok(());
@@ -1959,7 +1959,18 @@ proptest! {
                     0 => {
                         if let Ok(t) = scene.transform(object) {
                             let shift = DVec3::new(amount, 0.0, amount * 0.5);
-                            scene.set_transform(object, DAffine3::from_translation(shift) * t).unwrap();
+                            let turn = DAffine3::from_rotation_z(amount * 10.0);
+                            scene.set_transform(object, DAffine3::from_translation(shift) * turn * t).unwrap();
+                        }
+                    }
+                    6 => {
+                        // A new object centred on the cursor: geometry appears right there.
+                        if let Some(o) = snapshot.object(object) {
+                            let (lo, hi) = o.world_bounds();
+                            let t = scene.transform(object).unwrap();
+                            let centred = DAffine3::from_translation(p - (lo + hi) * 0.5) * t;
+                            // (Refused for a mesh without bounds.)
+                            let _ = scene.add_object(o.mesh_id(), centred, 99);
                         }
                     }
                     1 => {
