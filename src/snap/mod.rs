@@ -114,6 +114,7 @@ mod candidates;
 mod context;
 mod features;
 mod gather;
+mod kept;
 mod ray;
 mod view;
 mod zone;
@@ -919,6 +920,42 @@ pub fn rank_candidates(policy: &RankingPolicy, candidates: &mut [SnapCandidate])
     }
 }
 
+/// What [`rank_candidates`] decides about the winner alone, for a snap that reports only the
+/// winner: the winner (the first of the least candidates, as the stable sort keeps it) goes
+/// to the front with its rule against the runner-up (the first of the least of the others),
+/// which goes second; the others stay unranked.
+fn rank_winner(policy: &RankingPolicy, candidates: &mut [SnapCandidate]) {
+    let least = |skip: Option<usize>| {
+        let mut best: Option<usize> = None;
+        for (i, c) in candidates.iter().enumerate() {
+            if Some(i) == skip {
+                continue;
+            }
+            if best.is_none_or(|b| compare_candidates(policy, c, &candidates[b]).0.is_lt()) {
+                best = Some(i);
+            }
+        }
+        best
+    };
+    let Some(first) = least(None) else {
+        return;
+    };
+    let second = least(Some(first));
+    candidates.swap(0, first);
+    if let Some(mut second) = second {
+        if second == 0 {
+            second = first;
+        }
+        candidates.swap(1, second);
+    }
+    candidates[0].winner = true;
+    candidates[0].rule = if candidates.len() == 1 {
+        SnapRule::OnlyCandidate
+    } else {
+        compare_candidates(policy, &candidates[0], &candidates[1]).1
+    };
+}
+
 /// The identity of a candidate for hysteresis: the same mode on the same entities.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub(crate) struct SnapIdentity {
@@ -986,7 +1023,9 @@ enum Gathering {
 }
 
 /// Gathers and generates the candidates around one position (unranked, appended to `out`);
-/// `hovered` receives the hovered straight edges, nearest first.
+/// `hovered` receives the hovered straight edges, nearest first. With `keep_list` (and the
+/// context's coherence), the kept gather list is used and renewed: for a cursor that moves
+/// coherently, not for the scattered positions of a ray snap.
 #[allow(clippy::too_many_arguments)]
 fn collect(
     snapshot: &Snapshot,
@@ -996,6 +1035,7 @@ fn collect(
     ctx: &mut SnapContext,
     counters: &mut crate::bvh::TraversalCounters,
     gathering: Gathering,
+    keep_list: bool,
     out: &mut Vec<SnapCandidate>,
     hovered: &mut Vec<(crate::scene::ObjectId, u32)>,
 ) {
@@ -1011,20 +1051,35 @@ fn collect(
                 skipped = zone::holds(snapshot, &setup, ctx);
             } else {
                 ctx.zone.forget();
+                ctx.kept.forget();
             }
-            gather::gather(snapshot, &setup, ctx, counters, skipped, &mut gathered)
+            let keep = cache && keep_list;
+            gather::gather(
+                snapshot,
+                &setup,
+                ctx,
+                counters,
+                skipped,
+                keep,
+                &mut gathered,
+            )
         }
         Gathering::BruteForce => gather::gather_brute_force(snapshot, &setup, ctx, &mut gathered),
     }
     let first = out.len();
     candidates::generate(snapshot, &setup, ctx, &gathered, out, hovered);
     ctx.gathered = gathered;
-    if cached && !skipped && !out[first..].iter().any(zone::from_ball) {
+    // A kept list with primitives near the cursor answers the search around it for little,
+    // and a zone could only be small there: measure one where the kept list is empty or
+    // missing.
+    let near_kept = keep_list && ctx.kept.ball_holds_primitives();
+    if cached && !skipped && !near_kept && !out[first..].iter().any(zone::from_ball) {
         zone::measure(snapshot, &setup, ctx, counters);
     }
 }
 
-/// The shared procedure: gather, generate, rank, update the context state.
+/// The shared procedure: gather, generate, rank (every candidate with `rank_all`, else the
+/// winner alone), update the context state.
 #[allow(clippy::too_many_arguments)]
 fn run(
     snapshot: &Snapshot,
@@ -1034,6 +1089,7 @@ fn run(
     counters: &mut crate::bvh::TraversalCounters,
     gathering: Gathering,
     update_state: bool,
+    rank_all: bool,
     out: &mut Vec<SnapCandidate>,
 ) -> Result<Option<Snap>> {
     crate::query::check_position(position, "snap")?;
@@ -1049,6 +1105,7 @@ fn run(
         ctx,
         counters,
         gathering,
+        true,
         out,
         &mut hovered,
     );
@@ -1056,7 +1113,11 @@ fn run(
         priority: desc.priority,
         hysteresis_margin: tolerance * desc.hysteresis,
     };
-    rank_candidates(&policy, out);
+    if rank_all {
+        rank_candidates(&policy, out);
+    } else {
+        rank_winner(&policy, out);
+    }
     let result = out.first().map(|w| {
         to_snap(desc, w, position, tolerance, out.len(), |p| {
             p.distance(position)
@@ -1136,6 +1197,7 @@ fn run_ray(
             ctx,
             counters,
             gathering,
+            false,
             &mut found,
             &mut hovered,
         );
@@ -1193,6 +1255,8 @@ pub fn snap(
         counters,
         Gathering::Accelerated { cache },
         true,
+        // Only the winner is reported: the rest of the ranking is not needed.
+        false,
         &mut out,
     );
     ctx.candidates = out;
@@ -1222,6 +1286,7 @@ pub fn snap_candidates(
         counters,
         Gathering::Accelerated { cache },
         false,
+        true,
         out,
     )
 }
@@ -1250,6 +1315,7 @@ pub fn snap_brute_force(
         &mut counters,
         Gathering::BruteForce,
         update_state,
+        true,
         out,
     )
 }
