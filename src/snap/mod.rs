@@ -109,6 +109,14 @@
 //! computed. Results are identical to uncached snaps ([`SnapContext::coherence`] turns it
 //! off); [`SnapContext::neutral_zone_hits`] counts the skipped searches. The brute-force
 //! oracles never use it.
+//!
+//! Near geometry, the context keeps a *gather list with a skin* instead (a neighbour list): the
+//! primitives within the gather radius plus a skin of a few recent cursor steps around a
+//! centre. While a snap's gather ball stays inside that reach, only the kept primitives get
+//! their exact tests, with the same arithmetic and in the same order as a fresh gather, so the
+//! result is the same. Any commit, a change of object mask, special points, circle data or of
+//! the kinds the modes need drops the list; ray snaps and camera-view segments always gather
+//! fresh.
 
 mod candidates;
 mod context;
