@@ -20,7 +20,11 @@ pub fn closest_point_on_segment(p: DVec3, a: DVec3, b: DVec3) -> (DVec3, f64) {
         return (a, 0.0);
     }
     let t = ((p - a).dot(ab) / len_sq).clamp(0.0, 1.0);
-    (a + ab * t, t)
+    // At the far end the point is `b` itself, not `a + (b − a)`, which may differ from `b` in
+    // the last bits: two segments of a polyline meeting there then give the same point, so
+    // which of them a query meets first cannot change the answer.
+    let point = if t >= 1.0 { b } else { a + ab * t };
+    (point, t)
 }
 
 /// Where on a triangle the closest point lies: used to report and to test the kernels.
@@ -320,6 +324,14 @@ mod tests {
             }
         }
         best
+    }
+
+    #[test]
+    fn closest_point_on_segment_ends_are_the_end_points() {
+        let a = DVec3::new(0.1, 0.2, 0.30000000000000004);
+        let b = DVec3::new(0.7, -0.3, 1e-17);
+        assert_eq!(closest_point_on_segment(a - (b - a), a, b), (a, 0.0));
+        assert_eq!(closest_point_on_segment(b + (b - a), a, b), (b, 1.0));
     }
 
     #[test]
