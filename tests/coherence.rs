@@ -178,13 +178,22 @@ fn a_slow_sweep_hits_the_cache_and_walks_the_trees_less() {
     assert_eq!(f.cache_hits, 0);
 }
 
-/// Hovering in empty space near an object: after the first pick every search is skipped.
+/// Hovering in empty space between objects (inside the box around all of them, so the
+/// object tree does not end the search at its root): after the first pick every search is
+/// skipped.
 #[test]
 fn hovering_in_empty_space_costs_no_tree_search() {
     let b = box_mesh(DVec3::ZERO, DVec3::ONE);
     let mut scene = Scene::new();
     let mesh = scene.add_mesh(&b.desc()).unwrap();
     scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    scene
+        .add_object(
+            mesh,
+            DAffine3::from_translation(DVec3::new(0.0, 0.0, 3.0)),
+            0,
+        )
+        .unwrap();
     let snapshot = scene.commit();
     let request = PickRequest {
         pick_distance: 0.02,
@@ -202,6 +211,53 @@ fn hovering_in_empty_space_costs_no_tree_search() {
     // The zone is re-measured when the cursor nears its edge: once or twice along this path.
     assert!(stats.cache_hits >= 195, "{stats:?}");
     assert_eq!(stats.exact_computations, 0, "{stats:?}");
+}
+
+/// Hovering where no object's box reaches: each pick ends at the object tree's root box, as a
+/// fresh pick does, with no zone work and no exact computation.
+#[test]
+fn hovering_outside_every_object_box_stops_at_the_root() {
+    let b = box_mesh(DVec3::ZERO, DVec3::ONE);
+    let mut scene = Scene::new();
+    let mesh = scene.add_mesh(&b.desc()).unwrap();
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let snapshot = scene.commit();
+    let request = PickRequest {
+        pick_distance: 0.02,
+        ..PickRequest::default()
+    };
+    let mut cursor = Cursor::new(request).unwrap();
+    let mut fresh = Cursor::with_options(
+        request,
+        CursorOptions {
+            coherence: false,
+            ..CursorOptions::default()
+        },
+    )
+    .unwrap();
+    for step in 0..200 {
+        // Above the box (half a unit clear of its top face), then back down onto the face.
+        if step == 190 {
+            let stats = cursor.stats();
+            assert_eq!(
+                (
+                    stats.nodes_visited,
+                    stats.exact_computations,
+                    stats.cache_hits
+                ),
+                (190, 0, 0),
+                "one root box test per pick: {stats:?}"
+            );
+        }
+        let z = if step < 190 { 1.5 } else { 1.01 };
+        let p = DVec3::new(0.5 + 0.001 * step as f64, 0.5, z);
+        let (got, want) = (
+            cursor.pick(&snapshot, p).unwrap(),
+            fresh.pick(&snapshot, p).unwrap(),
+        );
+        assert_eq!(got, want, "step {step}");
+        assert_eq!(got.is_some(), step >= 190, "step {step}");
+    }
 }
 
 /// An edit far from the cursor keeps the cache; an edit near it rebuilds it.

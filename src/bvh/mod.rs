@@ -1029,6 +1029,16 @@ pub(crate) struct FrozenObjectTree {
     pub slots: Vec<u32>,
 }
 
+impl FrozenObjectTree {
+    /// Whether the box `[min, max]` meets the box around all objects (false for an empty
+    /// scene): when it does not, no object's box meets it either.
+    pub(crate) fn root_meets(&self, min: DVec3, max: DVec3) -> bool {
+        self.tree.nodes.first().is_some_and(|root| {
+            boxes_overlap(root.aabb.min.as_dvec3(), root.aabb.max.as_dvec3(), min, max)
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -454,6 +454,14 @@ impl Coherence {
         self.last_position = Some(position);
 
         let frame = QueryFrame::new(request, position);
+        // No object's box meets the region: nothing can be picked, and the cursor (inside the
+        // region) is inside no object; a fresh pick ends at the same root box test. The zones
+        // are kept for the picks that come back to the geometry.
+        if !snapshot.tree.root_meets(frame.world_min, frame.world_max) {
+            scratch.counters.nodes_visited += 1;
+            self.winner = None;
+            return Ok(None);
+        }
         let mut frames = FrameCache::new();
         let (kinds, n, one_kind_at_a_time) = kind_passes(request);
         let mut answered_any = false;
