@@ -581,18 +581,25 @@ impl Coherence {
                     z.centre.distance(position) + zone_slack(z, position) < empty
                 });
             let stamp = self.face_zone_stamp;
-            let inside = match &self.inside {
-                Some((s, slots)) if face_zone_holds && *s == stamp => slots.clone(),
-                _ => {
-                    candidate_objects(snapshot, request, &frame, scratch);
-                    let slots = inside_objects(snapshot, &frame, scratch);
-                    self.inside = face_zone_holds.then(|| (stamp, slots.clone()));
-                    slots
+            let cached = matches!(&self.inside, Some((s, _)) if face_zone_holds && *s == stamp);
+            let uncached;
+            let slots: &[u32] = if cached {
+                &self.inside.as_ref().expect("checked above").1
+            } else {
+                candidate_objects(snapshot, request, &frame, scratch);
+                let found = inside_objects(snapshot, &frame, scratch);
+                if face_zone_holds {
+                    self.inside = Some((stamp, found));
+                    &self.inside.as_ref().expect("just stored").1
+                } else {
+                    self.inside = None;
+                    uncached = found;
+                    &uncached
                 }
             };
-            return Ok(inside
-                .into_iter()
-                .filter_map(|slot| interior_hit(snapshot, &frame, slot, &mut scratch.counters))
+            return Ok(slots
+                .iter()
+                .filter_map(|&slot| interior_hit(snapshot, &frame, slot, &mut scratch.counters))
                 .min_by(|a, b| compare_hits(request.priority, a, b)));
         }
         Ok(None)
