@@ -160,19 +160,14 @@ pub fn pick_all(snapshot: &Snapshot, request: &PickRequest, position: DVec3) -> 
                     best = Some((distance, triangle, i, q));
                 }
             }
-            if let Some((distance, triangle, i, q)) = best {
-                let face = instance.mesh.topology.triangle_faces[triangle as usize];
-                let mut hit = base_hit(
+            if let Some((distance, _, i, q)) = best {
+                out.push(triangle_hit(
                     instance,
                     EntityKind::Interior,
-                    face,
-                    triangle,
+                    i,
                     distance,
-                    -1.0,
                     frame.to_world(q),
-                );
-                hit.normal = face_normal(instance, trees.face_corners[i]);
-                out.push(hit);
+                ));
             }
         }
     }
@@ -217,9 +212,7 @@ pub fn raycast(snapshot: &Snapshot, ray: &Ray, object_mask: u32) -> Result<Optio
     let dir = ray.direction.normalize();
     Ok(first_hit(snapshot, ray, object_mask).map(|(t, id, slot)| {
         let instance = snapshot.object(id).expect("hit object is live");
-        let mut hit = face_hit_at(instance, slot, ray.origin + dir * t);
-        hit.distance = t;
-        hit
+        triangle_hit(instance, EntityKind::Face, slot, t, ray.origin + dir * t)
     }))
 }
 
@@ -264,19 +257,17 @@ fn first_hit(
     best.map(|(t, id, _, slot)| (t, id, slot))
 }
 
-/// The face hit (distance 0) of face-tree slot `slot` at `position`.
-fn face_hit_at(instance: &ObjectInstance, slot: usize, position: DVec3) -> Hit {
+/// A face or interior hit on the triangle of face-tree slot `slot`, at `point`.
+fn triangle_hit(
+    instance: &ObjectInstance,
+    kind: EntityKind,
+    slot: usize,
+    distance: f64,
+    point: DVec3,
+) -> Hit {
     let triangle = instance.mesh.trees.face_triangles[slot];
     let face = instance.mesh.topology.triangle_faces[triangle as usize];
-    let mut hit = base_hit(
-        instance,
-        EntityKind::Face,
-        face,
-        triangle,
-        0.0,
-        -1.0,
-        position,
-    );
+    let mut hit = base_hit(instance, kind, face, triangle, distance, -1.0, point);
     hit.normal = face_normal(instance, instance.mesh.trees.face_corners[slot]);
     hit
 }
@@ -296,7 +287,13 @@ pub fn pick_ray(snapshot: &Snapshot, request: &PickRequest, ray: &Ray) -> Result
         let found = pick(snapshot, request, position)?;
         if found.is_none() && request.filter.contains(EntityKind::Face) {
             let instance = snapshot.object(id).expect("hit object is live");
-            return Ok(Some(face_hit_at(instance, slot, position)));
+            return Ok(Some(triangle_hit(
+                instance,
+                EntityKind::Face,
+                slot,
+                0.0,
+                position,
+            )));
         }
         return Ok(found);
     }

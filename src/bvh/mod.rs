@@ -975,18 +975,17 @@ impl std::fmt::Debug for ObjectTree {
 
 /// Rounds an `f64` box outwards to `f32`, so the `f32` box always contains the `f64` one.
 pub(crate) fn outward_f32_box(min: DVec3, max: DVec3) -> Aabb {
-    let down = |x: f64| {
-        let f = x as f32;
-        if (f as f64) > x { f.next_down() } else { f }
-    };
-    let up = |x: f64| {
-        let f = x as f32;
-        if (f as f64) < x { f.next_up() } else { f }
-    };
-    Aabb::new(
-        Vec3A::new(down(min.x), down(min.y), down(min.z)),
-        Vec3A::new(up(max.x), up(max.y), up(max.z)),
-    )
+    Aabb::new(f32_down(min), f32_up(max))
+}
+
+/// `v` rounded down to `f32` componentwise (every component at most the `f64` one).
+pub(crate) fn f32_down(v: DVec3) -> Vec3A {
+    Vec3A::new(f32_at_most(v.x), f32_at_most(v.y), f32_at_most(v.z))
+}
+
+/// `v` rounded up to `f32` componentwise (every component at least the `f64` one).
+pub(crate) fn f32_up(v: DVec3) -> Vec3A {
+    Vec3A::new(f32_at_least(v.x), f32_at_least(v.y), f32_at_least(v.z))
 }
 
 impl ObjectTree {

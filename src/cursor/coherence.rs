@@ -122,10 +122,6 @@ pub(crate) struct Coherence {
     step_estimate: Option<f64>,
     /// Whether this pick's position is a jump away from the last one.
     jumped: bool,
-    /// Whether the last winner can still meet this pick's region. A vertex winner lay within
-    /// the last region, so a step longer than the region's diameter puts it out of reach and
-    /// its warm start is skipped (an edge or a face may reach across, so theirs is kept).
-    winner_in_reach: bool,
 }
 
 /// Work done so far in a query, in child-box tests; an exact primitive computation costs
@@ -389,22 +385,27 @@ impl Coherence {
     }
 
     /// The previous winner re-evaluated at this position, if it still meets the region.
+    /// `moved` is the distance from the last pick's position: a vertex winner lay within the
+    /// last region, so a step longer than the region's diameter puts it out of reach and it
+    /// is not evaluated (an edge or a face may reach across, so theirs is).
     fn warm_start<'s>(
         &self,
         snapshot: &'s Snapshot,
         frame: &QueryFrame,
         kind: EntityKind,
+        moved: f64,
         frames: &mut FrameCache<'s>,
     ) -> Option<Candidate> {
         let winner = self.winner.filter(|w| w.kind == kind)?;
-        if winner.kind == EntityKind::Vertex && !self.winner_in_reach {
+        let request = self.request?;
+        if winner.kind == EntityKind::Vertex && moved > 2.0 * circumradius(&request) * (1.0 + 1e-9)
+        {
             return None;
         }
         let instance = snapshot
             .slot(winner.slot)
             .filter(|o| o.id() == winner.object)?;
-        let request_mask = self.request.map_or(0, |r| r.object_mask);
-        if instance.mask() & request_mask == 0 {
+        if instance.mask() & request.object_mask == 0 {
             return None;
         }
         let object = frames.get(snapshot, winner.slot, frame);
@@ -437,11 +438,11 @@ impl Coherence {
         }
         let h = request.pick_distance;
         self.jumped = false;
-        self.winner_in_reach = true;
-        if let Some(last) = self.last_position {
-            self.winner_in_reach =
-                last.distance(position) <= 2.0 * circumradius(request) * (1.0 + 1e-9);
-            let step = last.distance(position).max(h * 1e-3);
+        let moved = self
+            .last_position
+            .map_or(0.0, |last| last.distance(position));
+        if self.last_position.is_some() {
+            let step = moved.max(h * 1e-3);
             let estimate = self.step_estimate.unwrap_or(step);
             // A teleport (a step far beyond the recent ones) gets a fresh pick and no zone
             // measurement: the cursor may jump again, and a measurement costs more than a
@@ -477,7 +478,7 @@ impl Coherence {
                     answered_any = true;
                     found = answer;
                 } else {
-                    let mut start = self.warm_start(snapshot, &frame, kind, &mut frames);
+                    let mut start = self.warm_start(snapshot, &frame, kind, moved, &mut frames);
                     if kind == EntityKind::Face {
                         if let Some(c) = face_candidate(snapshot, &frame, known_face, &mut frames) {
                             offer(&mut start, request.priority, c);
@@ -528,7 +529,7 @@ impl Coherence {
             if m > 0 {
                 if let Some(c) = self
                     .winner
-                    .and_then(|w| self.warm_start(snapshot, &frame, w.kind, &mut frames))
+                    .and_then(|w| self.warm_start(snapshot, &frame, w.kind, moved, &mut frames))
                 {
                     offer(&mut found, request.priority, c);
                 }

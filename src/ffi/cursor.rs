@@ -439,6 +439,15 @@ pub(super) fn dvec3(v: PickcubeVec3d) -> DVec3 {
     DVec3::new(v.x, v.y, v.z)
 }
 
+/// The ray a C ray describes (validated by the query that takes it).
+pub(super) fn ray_from_c(ray: &PickcubeRay) -> Ray {
+    Ray {
+        origin: dvec3(ray.origin),
+        direction: dvec3(ray.direction),
+        max_distance: ray.max_distance,
+    }
+}
+
 /// The C record of a hit.
 pub(crate) fn hit_to_c(hit: &Hit) -> PickcubeHit {
     PickcubeHit {
@@ -519,28 +528,17 @@ pub unsafe extern "C" fn pickcube_cursor_pick_ray(
     ray: *const PickcubeRay,
     out: *mut PickcubeHit,
 ) -> PickcubeStatus {
-    guard("pickcube_cursor_pick_ray", || {
-        // SAFETY: `cursor` is NULL or a live cursor (safety contract).
-        let cursor = unsafe { cursor_ref(cursor) }?;
-        // SAFETY: `scene` is NULL or a live scene (safety contract).
-        let scene = unsafe { scene_ref(scene, "scene") }?;
-        // SAFETY: `ray` is NULL or readable (safety contract).
-        let ray = unsafe { input_ref(ray, "ray") }?;
-        // SAFETY: `out` is NULL or writable (this function's safety contract).
-        let out = unsafe { Out::new(out, "out") }?;
-        let ray = Ray {
-            origin: dvec3(ray.origin),
-            direction: dvec3(ray.direction),
-            max_distance: ray.max_distance,
-        };
-        let mut state = cursor.lock()?;
-        state.prepare(scene);
-        let state = &mut *state;
-        let snapshot = scene.shared.current_snapshot(&mut state.snapshot);
-        let hit = state.cursor.pick_ray(snapshot, &ray)?;
-        out.write(hit.as_ref().map_or_else(PickcubeHit::default, hit_to_c));
-        Ok(())
-    })
+    // SAFETY: this function's safety contract is `ray_hit_call`'s.
+    unsafe {
+        ray_hit_call(
+            "pickcube_cursor_pick_ray",
+            cursor,
+            scene,
+            ray,
+            out,
+            |c, s, r| c.pick_ray(s, r),
+        )
+    }
 }
 
 /// Raycast: the first surface the ray meets among the objects the cursor's `object_mask`
@@ -570,25 +568,46 @@ pub unsafe extern "C" fn pickcube_cursor_raycast(
     ray: *const PickcubeRay,
     out: *mut PickcubeHit,
 ) -> PickcubeStatus {
-    guard("pickcube_cursor_raycast", || {
+    // SAFETY: this function's safety contract is `ray_hit_call`'s.
+    unsafe {
+        ray_hit_call(
+            "pickcube_cursor_raycast",
+            cursor,
+            scene,
+            ray,
+            out,
+            |c, s, r| c.raycast(s, r),
+        )
+    }
+}
+
+/// The body of the ray queries that write one hit: the argument checks, the cursor's lock
+/// and the scene's snapshot, then `query`, whose hit (or none) goes to `*out`.
+///
+/// # Safety
+/// `cursor` and `scene` must be NULL or live; `ray` NULL or readable; `out` NULL or writable.
+unsafe fn ray_hit_call(
+    function: &'static str,
+    cursor: *mut PickcubeCursor,
+    scene: *const PickcubeScene,
+    ray: *const PickcubeRay,
+    out: *mut PickcubeHit,
+    query: impl FnOnce(&mut Cursor, &crate::scene::Snapshot, &Ray) -> Result<Option<Hit>>,
+) -> PickcubeStatus {
+    guard(function, || {
         // SAFETY: `cursor` is NULL or a live cursor (safety contract).
         let cursor = unsafe { cursor_ref(cursor) }?;
         // SAFETY: `scene` is NULL or a live scene (safety contract).
         let scene = unsafe { scene_ref(scene, "scene") }?;
         // SAFETY: `ray` is NULL or readable (safety contract).
-        let ray = unsafe { input_ref(ray, "ray") }?;
-        // SAFETY: `out` is NULL or writable (this function's safety contract).
+        let ray = ray_from_c(unsafe { input_ref(ray, "ray") }?);
+        // SAFETY: `out` is NULL or writable (safety contract).
         let out = unsafe { Out::new(out, "out") }?;
-        let ray = Ray {
-            origin: dvec3(ray.origin),
-            direction: dvec3(ray.direction),
-            max_distance: ray.max_distance,
-        };
         let mut state = cursor.lock()?;
         state.prepare(scene);
         let state = &mut *state;
         let snapshot = scene.shared.current_snapshot(&mut state.snapshot);
-        let hit = state.cursor.raycast(snapshot, &ray)?;
+        let hit = query(&mut state.cursor, snapshot, &ray)?;
         out.write(hit.as_ref().map_or_else(PickcubeHit::default, hit_to_c));
         Ok(())
     })

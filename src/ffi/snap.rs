@@ -3,11 +3,11 @@
 use glam::{DMat4, DVec2, DVec3};
 
 use super::boundary::{Out, OutArray, guard, guard_value, input_ref, input_slice, read_sized};
-use super::cursor::{cursor_ref, dvec3, hit_to_c, vec3};
+use super::cursor::{cursor_ref, dvec3, hit_to_c, ray_from_c, vec3};
 use super::scene::{PickcubeScene, scene_ref};
 use super::types::*;
 use crate::error::{Error, ErrorKind, Result};
-use crate::query::{Hit, Ray};
+use crate::query::Hit;
 use crate::scene::{MeshId, ObjectId};
 use crate::snap::{
     EdgeCircle, SNAP_MODE_COUNT, Snap, SnapCamera, SnapCandidate, SnapDesc, SnapGuide, SnapMode,
@@ -508,11 +508,7 @@ pub unsafe extern "C" fn pickcube_cursor_snap_ray(
         let (desc, desc_size) = unsafe { snap_desc_from(desc) }?;
         // SAFETY: `out` is NULL or writable (this function's safety contract).
         let out = unsafe { Out::new(out, "out") }?;
-        let ray = Ray {
-            origin: dvec3(ray.origin),
-            direction: dvec3(ray.direction),
-            max_distance: ray.max_distance,
-        };
+        let ray = ray_from_c(ray);
         let mut guard = cursor.lock()?;
         let state = &mut *guard;
         state.prepare(scene);

@@ -8,7 +8,7 @@ use super::{
     EntityFilter, EntityKind, Hit, NO_INDEX, PickRequest, Priority, RegionShape, check_position,
     compare_hits,
 };
-use crate::bvh::{TraversalCounters, boxes_overlap, ray_box_entry, traverse};
+use crate::bvh::{TraversalCounters, boxes_overlap, f32_down, f32_up, ray_box_entry, traverse};
 use crate::error::Result;
 use crate::geom;
 use crate::scene::{ObjectInstance, Snapshot};
@@ -227,24 +227,6 @@ impl<'a> ObjectFrame<'a> {
         // Normals transform by the inverse transpose, which keeps "outward" under mirrors.
         (self.instance.from_world.matrix3.transpose() * n_local).normalize_or_zero()
     }
-}
-
-/// `v` rounded down to `f32` componentwise (every component at most the `f64` one).
-fn f32_down(v: DVec3) -> glam::Vec3A {
-    let down = |x: f64| {
-        let f = x as f32;
-        if (f as f64) > x { f.next_down() } else { f }
-    };
-    glam::Vec3A::new(down(v.x), down(v.y), down(v.z))
-}
-
-/// `v` rounded up to `f32` componentwise.
-fn f32_up(v: DVec3) -> glam::Vec3A {
-    let up = |x: f64| {
-        let f = x as f32;
-        if (f as f64) < x { f.next_up() } else { f }
-    };
-    glam::Vec3A::new(up(v.x), up(v.y), up(v.z))
 }
 
 /// A candidate during traversal: enough to rank it and to build the hit afterwards.

@@ -11,9 +11,7 @@ use super::candidates::Setup;
 use super::context::SnapContext;
 use super::features::MeshFeatures;
 use super::view::View;
-use crate::bvh::{
-    SegmentRef, TraversalCounters, boxes_overlap, line_meets_box, ray_box_entry, traverse,
-};
+use crate::bvh::{SegmentRef, TraversalCounters, boxes_overlap, line_meets_box, traverse};
 use crate::error::Result;
 use crate::geom;
 use crate::query::{EntityFilter, ObjectFrame, PickRequest, QueryFrame, Ray, RegionShape};
@@ -383,51 +381,115 @@ fn gather_object(
     counters: &mut TraversalCounters,
     out: &mut Gathered,
 ) {
-    let mesh = &object.instance.mesh;
-    let trees = &mesh.trees;
+    let trees = &object.instance.mesh.trees;
     let r = setup.gather_radius;
-    // The mesh trees take the region walk with its f32 node tests (same bounds as `bound`).
-    let region = object.region_query();
-    if setup.need_vertices {
-        let mut key = prune(r);
-        trees
-            .vertices
-            .walk_region(&region, &mut key, counters, |first, n, _| {
-                for i in first..first + n {
-                    let v = trees.vertex_points[i];
-                    let q = object.vertex(v);
-                    if exact::vertex(q, r) {
-                        out.vertices.push(GVertex { obj, vertex: v, q });
-                    }
-                }
-            });
-    }
-    if setup.need_segments {
-        let mut key = prune(r);
-        trees
-            .edges
-            .walk_region(&region, &mut key, counters, |first, n, _| {
-                for i in first..first + n {
-                    let s = trees.edge_segments[i];
-                    let (a, b) = (object.vertex(s.a), object.vertex(s.b));
-                    if let Some(near) = exact::segment(a, b, r) {
-                        out.segments.push(GSegment::of(obj, &s, a, b).near(near));
-                    }
-                }
-            });
-    }
-    if setup.need_faces {
-        let mut key = prune(r);
-        trees
-            .faces
-            .walk_region(&region, &mut key, counters, |first, n, _| {
-                for i in first..first + n {
-                    gather_triangle(object, obj, i, r, out);
-                }
-            });
-    }
+    walk_mesh(object, setup, r, counters, |reached| match reached {
+        Reached::Vertex(i) => gather_vertex(object, obj, trees.vertex_points[i], r, out),
+        Reached::Segment(i) => gather_segment(object, obj, &trees.edge_segments[i], r, out),
+        Reached::Face(i) => gather_triangle(object, obj, i, r, out),
+    });
     if setup.need_features {
         gather_features(object, obj, setup, features, counters, out);
+    }
+}
+
+/// A primitive in a leaf a region walk of an object's mesh trees reached: its slot in the
+/// vertex, edge or face tree.
+pub(super) enum Reached {
+    Vertex(usize),
+    Segment(usize),
+    Face(usize),
+}
+
+/// The region walks (radius `r` around the cursor, `f32` node tests) of the vertex, edge and
+/// face trees of `object` that `setup` needs, in that order, calling `visit` for every
+/// primitive in the leaves they reach; the exact tests are the caller's. The fresh gather and
+/// the kept list's build both walk this way.
+pub(super) fn walk_mesh(
+    object: &ObjectFrame<'_>,
+    setup: &Setup,
+    r: f64,
+    counters: &mut TraversalCounters,
+    mut visit: impl FnMut(Reached),
+) {
+    let trees = &object.instance.mesh.trees;
+    let region = object.region_query();
+    let mut walk = |tree: &crate::bvh::WideTree, reached: fn(usize) -> Reached| {
+        let mut key = prune(r);
+        tree.walk_region(&region, &mut key, counters, |first, n, _| {
+            for i in first..first + n {
+                visit(reached(i));
+            }
+        });
+    };
+    if setup.need_vertices {
+        walk(&trees.vertices, Reached::Vertex);
+    }
+    if setup.need_segments {
+        walk(&trees.edges, Reached::Segment);
+    }
+    if setup.need_faces {
+        walk(&trees.faces, Reached::Face);
+    }
+}
+
+/// Vertex `v` (a position index), if it lies within `r` of the cursor.
+pub(super) fn gather_vertex(
+    object: &ObjectFrame<'_>,
+    obj: u32,
+    v: u32,
+    r: f64,
+    out: &mut Gathered,
+) {
+    let q = object.vertex(v);
+    if exact::vertex(q, r) {
+        out.vertices.push(GVertex { obj, vertex: v, q });
+    }
+}
+
+/// Edge segment `s`, if it comes within `r` of the cursor (with its nearest point).
+pub(super) fn gather_segment(
+    object: &ObjectFrame<'_>,
+    obj: u32,
+    s: &SegmentRef,
+    r: f64,
+    out: &mut Gathered,
+) {
+    let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+    if let Some(near) = exact::segment(a, b, r) {
+        out.segments.push(GSegment::of(obj, s, a, b).near(near));
+    }
+}
+
+/// Edge segment `s`, if its screen projection comes within the view radius of the cursor's
+/// pixel (apparent intersections in the camera view).
+fn gather_view_segment(
+    object: &ObjectFrame<'_>,
+    obj: u32,
+    s: &SegmentRef,
+    view: &View,
+    position: DVec3,
+    out: &mut Gathered,
+) {
+    let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+    if exact::segment_in_view(view, position, a, b) {
+        out.view_segments.push(GSegment::of(obj, s, a, b));
+    }
+}
+
+/// Edge segment `s`, if its projection onto the plane of normal `n` comes within `r` of the
+/// cursor's (the segments near the working plane's normal line).
+pub(super) fn gather_line_segment(
+    object: &ObjectFrame<'_>,
+    obj: u32,
+    s: &SegmentRef,
+    n: DVec3,
+    r: f64,
+    out: &mut Gathered,
+) {
+    let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+    if exact::segment_near_normal_line(a, b, n, r) {
+        out.line_segments.push(GSegment::of(obj, s, a, b));
     }
 }
 
@@ -462,21 +524,30 @@ pub(super) fn gather_triangle(
 ) {
     let mesh = &object.instance.mesh;
     let trees = &mesh.trees;
-    let c = trees.face_corners[i];
-    let (a, b, cc) = (
-        object.vertex(c[0]),
-        object.vertex(c[1]),
-        object.vertex(c[2]),
-    );
-    if let Some(q) = exact::triangle(a, b, cc, r) {
-        let triangle = trees.face_triangles[i];
+    let triangle = trees.face_triangles[i];
+    let face = mesh.topology.triangle_faces[triangle as usize];
+    let corners = trees.face_corners[i].map(|k| object.vertex(k));
+    gather_corners(obj, triangle, face, corners, r, out);
+}
+
+/// Input triangle `triangle` of face `face`, given by its corners in the query frame, if it
+/// lies within `r` of the cursor.
+pub(super) fn gather_corners(
+    obj: u32,
+    triangle: u32,
+    face: u32,
+    [a, b, c]: [DVec3; 3],
+    r: f64,
+    out: &mut Gathered,
+) {
+    if let Some(q) = exact::triangle(a, b, c, r) {
         out.triangles.push(GTriangle {
             obj,
             triangle,
-            face: mesh.topology.triangle_faces[triangle as usize],
+            face,
             a,
             b,
-            c: cc,
+            c,
             q,
         });
     }
@@ -495,10 +566,7 @@ fn gather_line(
     };
     let r = setup.radius;
     walk_line(instance, object, n, r, counters, |s| {
-        let (a, b) = (object.vertex(s.a), object.vertex(s.b));
-        if exact::segment_near_normal_line(a, b, n, r) {
-            out.line_segments.push(GSegment::of(obj, s, a, b));
-        }
+        gather_line_segment(object, obj, s, n, r, out);
     });
 }
 
@@ -569,12 +637,8 @@ fn gather_view(
         counters,
         bound,
         |first, count, _| {
-            for i in first..first + count {
-                let s = trees.edge_segments[i];
-                let (a, b) = (object.vertex(s.a), object.vertex(s.b));
-                if exact::segment_in_view(view, setup.position, a, b) {
-                    out.view_segments.push(GSegment::of(obj, &s, a, b));
-                }
+            for s in &trees.edge_segments[first..first + count] {
+                gather_view_segment(object, obj, s, view, setup.position, out);
             }
         },
     );
@@ -679,20 +743,13 @@ pub(crate) fn gather_brute_force(
         if setup.need_region {
             if setup.need_vertices {
                 for &v in &topology.vertices {
-                    let q = object.vertex(v);
-                    if exact::vertex(q, r) {
-                        out.vertices.push(GVertex { obj, vertex: v, q });
-                    }
+                    gather_vertex(&object, obj, v, r, out);
                 }
             }
             if setup.need_segments {
                 for e in 0..topology.edge_count() {
                     for (k, w) in topology.edge(e).windows(2).enumerate() {
-                        let (a, b) = (object.vertex(w[0]), object.vertex(w[1]));
-                        if let Some(near) = exact::segment(a, b, r) {
-                            let s = segment_ref(e, k, w);
-                            out.segments.push(GSegment::of(obj, &s, a, b).near(near));
-                        }
+                        gather_segment(&object, obj, &segment_ref(e, k, w), r, out);
                     }
                 }
             }
@@ -713,22 +770,16 @@ pub(crate) fn gather_brute_force(
         if let Some(view) = &setup.view {
             for e in 0..topology.edge_count() {
                 for (k, w) in topology.edge(e).windows(2).enumerate() {
-                    let (a, b) = (object.vertex(w[0]), object.vertex(w[1]));
-                    if exact::segment_in_view(view, setup.position, a, b) {
-                        let s = segment_ref(e, k, w);
-                        out.view_segments.push(GSegment::of(obj, &s, a, b));
-                    }
+                    let s = segment_ref(e, k, w);
+                    gather_view_segment(&object, obj, &s, view, setup.position, out);
                 }
             }
         }
         if let Some(n) = setup.line_normal() {
             for e in 0..topology.edge_count() {
                 for (k, w) in topology.edge(e).windows(2).enumerate() {
-                    let (a, b) = (object.vertex(w[0]), object.vertex(w[1]));
-                    if exact::segment_near_normal_line(a, b, n, setup.radius) {
-                        let s = segment_ref(e, k, w);
-                        out.line_segments.push(GSegment::of(obj, &s, a, b));
-                    }
+                    let s = segment_ref(e, k, w);
+                    gather_line_segment(&object, obj, &s, n, setup.radius, out);
                 }
             }
         }
@@ -736,102 +787,6 @@ pub(crate) fn gather_brute_force(
     }
     gather_special(snapshot, setup, ctx, true, out);
     out.sort();
-}
-
-/// First surface point along a ray (objects visible to the mask), world space.
-fn first_surface_point(
-    snapshot: &Snapshot,
-    ray: &Ray,
-    object_mask: u32,
-    counters: &mut TraversalCounters,
-) -> Option<f64> {
-    let dir = ray.direction.normalize();
-    let t_max = ray.max_distance;
-    let origin = ray.origin;
-    let inv = dir.recip();
-    let tree = &snapshot.tree;
-    let mut best_t = t_max;
-    let mut found = false;
-    let mut inner = TraversalCounters::default();
-    traverse(
-        &tree.tree,
-        &mut best_t,
-        counters,
-        |lo, hi| ray_box_entry(origin, inv, t_max, lo, hi),
-        |first, count, best_t| {
-            for i in first..first + count {
-                let Some(instance) = snapshot.slot(tree.slots[i]) else {
-                    continue;
-                };
-                if instance.mask & object_mask == 0 {
-                    continue;
-                }
-                let lo = instance.from_world.transform_point3(origin);
-                let ld = instance.from_world.transform_vector3(dir);
-                let linv = ld.recip();
-                let mesh = &instance.mesh;
-                let trees = &mesh.trees;
-                let limit = *best_t;
-                let mut local_best = limit;
-                traverse(
-                    &trees.faces,
-                    &mut local_best,
-                    &mut inner,
-                    |a, b| ray_box_entry(lo, linv, limit, a, b),
-                    |f, c, lb| {
-                        for k in f..f + c {
-                            let t3 = trees.face_corners[k];
-                            let p = |j: u32| mesh.positions[j as usize].as_dvec3();
-                            if let Some(t) =
-                                geom::ray_triangle(lo, ld, p(t3[0]), p(t3[1]), p(t3[2]), 0.0, *lb)
-                            {
-                                if t < *lb {
-                                    *lb = t;
-                                }
-                            }
-                        }
-                    },
-                );
-                if local_best < *best_t {
-                    *best_t = local_best;
-                    found = true;
-                }
-            }
-        },
-    );
-    counters.nodes_visited += inner.nodes_visited;
-    counters.exact_tests += inner.exact_tests;
-    found.then_some(best_t)
-}
-
-/// First surface point along a ray by brute force: every triangle of every visible object,
-/// with the same arithmetic as [`first_surface_point`].
-fn first_surface_point_brute_force(
-    snapshot: &Snapshot,
-    ray: &Ray,
-    object_mask: u32,
-) -> Option<f64> {
-    let dir = ray.direction.normalize();
-    let origin = ray.origin;
-    let mut best: Option<f64> = None;
-    for instance in snapshot.objects() {
-        if instance.mask & object_mask == 0 {
-            continue;
-        }
-        let lo = instance.from_world.transform_point3(origin);
-        let ld = instance.from_world.transform_vector3(dir);
-        let mesh = &instance.mesh;
-        let p = |j: u32| mesh.positions[j as usize].as_dvec3();
-        for t3 in &mesh.trees.face_corners {
-            let limit = best.unwrap_or(ray.max_distance);
-            if let Some(t) = geom::ray_triangle(lo, ld, p(t3[0]), p(t3[1]), p(t3[2]), 0.0, limit) {
-                if best.is_none_or(|b| t < b) {
-                    best = Some(t);
-                }
-            }
-        }
-    }
-    best
 }
 
 /// Where a snap ray places the cursor (see [`super::snap_ray_position`]) and, when that is a
@@ -846,10 +801,13 @@ pub(crate) fn ray_position_with(
     desc.validate()?;
     ray.validate()?;
     let dir = ray.direction.normalize();
+    // The surface a ray snap starts from is the one a raycast meets (the oracle's for the
+    // brute-force snap): the same walk and arithmetic as ray picks.
     let surface = if brute_force {
-        first_surface_point_brute_force(snapshot, ray, desc.object_mask)
+        crate::oracle::raycast(snapshot, ray, desc.object_mask)?.map(|hit| hit.distance)
     } else {
-        first_surface_point(snapshot, ray, desc.object_mask, counters)
+        crate::query::ray::first_surface_hit(snapshot, ray, desc.object_mask, counters)
+            .map(|hit| hit.t)
     };
     if let Some(t) = surface {
         return Ok(Some((ray.origin + dir * t, Some(t))));

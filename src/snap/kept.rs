@@ -23,8 +23,8 @@ use super::candidates::Setup;
 use super::context::SnapContext;
 use super::features::MeshFeatures;
 use super::gather::{
-    GSegment, GTriangle, GVertex, Gathered, ball_objects, exact, objects_meeting, prune,
-    region_request,
+    Gathered, Reached, ball_objects, exact, gather_corners, gather_line_segment, gather_segment,
+    gather_vertex, objects_meeting, prune, region_request, walk_mesh,
 };
 use super::zone::{Kinds, ZoneKey};
 use crate::bvh::{SegmentRef, TraversalCounters, line_meets_box};
@@ -347,57 +347,41 @@ fn build_ball(
         let features = (setup.need_features || setup.need_segments).then(|| ctx.features(instance));
         let r = reach + margin(instance, centre, reach);
         let object = object_frame(instance, setup, centre, r);
-        let trees = &instance.mesh.trees;
-        let region = object.region_query();
+        let mesh = &instance.mesh;
+        let trees = &mesh.trees;
         let mut kept = spare.object(slot, features.clone());
-        if setup.need_vertices {
-            let mut key = prune(r);
-            trees
-                .vertices
-                .walk_region(&region, &mut key, counters, |first, n, _| {
-                    for &v in &trees.vertex_points[first..first + n] {
-                        if exact::vertex(object.vertex(v), r) {
-                            kept.vertices.push(v);
-                        }
-                    }
-                });
-        }
-        if setup.need_segments {
-            let mut key = prune(r);
-            trees
-                .edges
-                .walk_region(&region, &mut key, counters, |first, n, _| {
-                    for s in &trees.edge_segments[first..first + n] {
-                        if exact::segment(object.vertex(s.a), object.vertex(s.b), r).is_some() {
-                            kept.segments.push(*s);
-                        }
-                    }
-                });
-        }
-        if setup.need_faces {
-            let mut key = prune(r);
-            trees
-                .faces
-                .walk_region(&region, &mut key, counters, |first, n, _| {
-                    for i in first..first + n {
-                        let c = trees.face_corners[i];
-                        let (a, b, cc) = (
-                            object.vertex(c[0]),
-                            object.vertex(c[1]),
-                            object.vertex(c[2]),
-                        );
-                        if exact::triangle(a, b, cc, r).is_some() {
-                            let triangle = trees.face_triangles[i];
-                            let mesh = &instance.mesh;
-                            kept.triangles.push(KeptTriangle {
-                                triangle,
-                                face: mesh.topology.triangle_faces[triangle as usize],
-                                corners: c.map(|k| mesh.positions[k as usize].as_dvec3()),
-                            });
-                        }
-                    }
-                });
-        }
+        walk_mesh(&object, setup, r, counters, |reached| match reached {
+            Reached::Vertex(i) => {
+                let v = trees.vertex_points[i];
+                if exact::vertex(object.vertex(v), r) {
+                    kept.vertices.push(v);
+                }
+            }
+            Reached::Segment(i) => {
+                let s = trees.edge_segments[i];
+                if exact::segment(object.vertex(s.a), object.vertex(s.b), r).is_some() {
+                    kept.segments.push(s);
+                }
+            }
+            Reached::Face(i) => {
+                let c = trees.face_corners[i];
+                if exact::triangle(
+                    object.vertex(c[0]),
+                    object.vertex(c[1]),
+                    object.vertex(c[2]),
+                    r,
+                )
+                .is_some()
+                {
+                    let triangle = trees.face_triangles[i];
+                    kept.triangles.push(KeptTriangle {
+                        triangle,
+                        face: mesh.topology.triangle_faces[triangle as usize],
+                        corners: c.map(|k| mesh.positions[k as usize].as_dvec3()),
+                    });
+                }
+            }
+        });
         // In canonical order, so a snap's gathered lists come out sorted.
         kept.vertices.sort_unstable();
         kept.segments.sort_unstable_by_key(|s| (s.edge, s.segment));
@@ -527,37 +511,21 @@ pub(super) fn gather_object(
     if setup.need_vertices {
         counters.exact_tests += kept.vertices.len() as u64;
         for &v in &kept.vertices {
-            let q = object.vertex(v);
-            if exact::vertex(q, r) {
-                out.vertices.push(GVertex { obj, vertex: v, q });
-            }
+            gather_vertex(object, obj, v, r, out);
         }
     }
     if setup.need_segments {
         counters.exact_tests += kept.segments.len() as u64;
         for s in &kept.segments {
-            let (a, b) = (object.vertex(s.a), object.vertex(s.b));
-            if let Some(near) = exact::segment(a, b, r) {
-                out.segments.push(GSegment::of(obj, s, a, b).near(near));
-            }
+            gather_segment(object, obj, s, r, out);
         }
     }
     if setup.need_faces {
         counters.exact_tests += kept.triangles.len() as u64;
         // As `gather_triangle`, with the corners at hand.
         for t in &kept.triangles {
-            let [a, b, c] = t.corners.map(|p| object.to_query.transform_point3(p));
-            if let Some(q) = exact::triangle(a, b, c, r) {
-                out.triangles.push(GTriangle {
-                    obj,
-                    triangle: t.triangle,
-                    face: t.face,
-                    a,
-                    b,
-                    c,
-                    q,
-                });
-            }
+            let corners = t.corners.map(|p| object.to_query.transform_point3(p));
+            gather_corners(obj, t.triangle, t.face, corners, r, out);
         }
     }
     if setup.need_features {
@@ -597,9 +565,6 @@ pub(super) fn gather_line(
 ) {
     counters.exact_tests += kept.len() as u64;
     for s in kept {
-        let (a, b) = (object.vertex(s.a), object.vertex(s.b));
-        if exact::segment_near_normal_line(a, b, n, r) {
-            out.line_segments.push(GSegment::of(obj, s, a, b));
-        }
+        gather_line_segment(object, obj, s, n, r, out);
     }
 }

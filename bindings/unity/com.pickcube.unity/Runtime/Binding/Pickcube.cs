@@ -531,11 +531,7 @@ namespace Pickcube
         public Hit PickRay(Scene scene, PickcubeVec3d origin, PickcubeVec3d direction,
                            double maxDistance = double.PositiveInfinity)
         {
-            PickcubeRay ray;
-            ray.origin = origin; ray.direction = direction; ray.max_distance = maxDistance;
-            PickcubeHit h;
-            Library.Check(Api.pickcube_cursor_pick_ray(Live(), SceneOf(scene), &ray, &h));
-            return Hit.From(ref h);
+            return RayHit(scene, origin, direction, maxDistance, false);
         }
 
         /// <summary>The first surface the ray meets, no pick region (a face hit whose Distance is
@@ -543,10 +539,18 @@ namespace Pickcube
         public Hit Raycast(Scene scene, PickcubeVec3d origin, PickcubeVec3d direction,
                            double maxDistance = double.PositiveInfinity)
         {
+            return RayHit(scene, origin, direction, maxDistance, true);
+        }
+
+        Hit RayHit(Scene scene, PickcubeVec3d origin, PickcubeVec3d direction, double maxDistance,
+                   bool surfaceOnly)
+        {
             PickcubeRay ray;
             ray.origin = origin; ray.direction = direction; ray.max_distance = maxDistance;
             PickcubeHit h;
-            Library.Check(Api.pickcube_cursor_raycast(Live(), SceneOf(scene), &ray, &h));
+            Library.Check(surfaceOnly
+                ? Api.pickcube_cursor_raycast(Live(), SceneOf(scene), &ray, &h)
+                : Api.pickcube_cursor_pick_ray(Live(), SceneOf(scene), &ray, &h));
             return Hit.From(ref h);
         }
 
