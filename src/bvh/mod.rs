@@ -254,8 +254,12 @@ impl EntityTrees {
 
 /// A depth-first stack that lives on the call stack for trees up to 64 levels deep and spills
 /// to the heap only beyond that, so queries do not allocate.
+///
+/// Entries are stored as `(u64, f64)`: with no padding bytes the inline array is zeroed by
+/// one `memset` (a `(u32, f64)` array was zeroed field by field and then copied, a few hundred
+/// instructions per pick).
 struct TraversalStack {
-    inline: [(u32, f64); 64],
+    inline: [(u64, f64); 64],
     len: usize,
     spill: Vec<(u32, f64)>,
 }
@@ -273,7 +277,7 @@ impl TraversalStack {
     #[inline]
     fn push(&mut self, item: (u32, f64)) {
         if self.len < self.inline.len() {
-            self.inline[self.len] = item;
+            self.inline[self.len] = (u64::from(item.0), item.1);
             self.len += 1;
         } else {
             self.spill.push(item);
@@ -289,7 +293,8 @@ impl TraversalStack {
             return None;
         }
         self.len -= 1;
-        Some(self.inline[self.len])
+        let (index, bound) = self.inline[self.len];
+        Some((index as u32, bound))
     }
 }
 
@@ -759,9 +764,11 @@ impl WideTree {
         // Stack entries: (node index, or leaf start with LEAF set; leaf count; bound).
         const LEAF: u32 = 1 << 31;
         let mut stack = WideStack::new();
-        stack.push((0, 0, root_bound));
+        // The nearest surviving child of the last node is visited next without a round trip
+        // through the stack.
+        let mut next = Some((0, 0, root_bound));
         let mut children: [(f32, u32, u32); 8] = [(0.0, 0, 0); 8];
-        while let Some((id, count, entry_bound)) = stack.pop() {
+        while let Some((id, count, entry_bound)) = next.take().or_else(|| stack.pop()) {
             if entry_bound > *best {
                 continue;
             }
@@ -799,8 +806,11 @@ impl WideTree {
                 children[k] = (b, id, count);
                 n += 1;
             }
-            for &(b, id, count) in &children[..n] {
-                stack.push((id, count, f64::from(b)));
+            if let Some((&(b, id, count), farther)) = children[..n].split_last() {
+                for &(b, id, count) in farther {
+                    stack.push((id, count, f64::from(b)));
+                }
+                next = Some((id, count, f64::from(b)));
             }
         }
     }

@@ -28,6 +28,9 @@ pub(crate) struct QueryFrame {
     pub position: DVec3,
     /// Query frame to world rotation (identity for an axis-aligned cube or a sphere).
     pub rotation: DMat3,
+    /// Whether `rotation` is the identity: the frame's axes are the world's, and the
+    /// products with it are skipped (they would only copy, up to the sign of zeros).
+    pub axis_aligned: bool,
     pub h: f64,
     pub shape: RegionShape,
     /// World box of the region.
@@ -51,6 +54,7 @@ impl QueryFrame {
         Self {
             position,
             rotation,
+            axis_aligned: rotation == DMat3::IDENTITY,
             h,
             shape: request.shape,
             world_min: position - extent,
@@ -97,7 +101,11 @@ impl QueryFrame {
     /// A query-frame point back in world space.
     #[inline]
     pub(crate) fn to_world(self, q: DVec3) -> DVec3 {
-        self.position + self.rotation * q
+        if self.axis_aligned {
+            self.position + q
+        } else {
+            self.position + self.rotation * q
+        }
     }
 }
 
@@ -107,6 +115,9 @@ pub(crate) struct ObjectFrame<'a> {
     pub instance: &'a ObjectInstance,
     /// Mesh storage coordinates to the query frame.
     pub to_query: DAffine3,
+    /// Whether `to_query` only translates (an object placed without rotation or scale, seen
+    /// from an axis-aligned region): corners then move by one addition each.
+    pub translation_only: bool,
     /// The cursor in mesh storage coordinates.
     pub local_position: DVec3,
     /// Local box enclosing the region's pre-image.
@@ -119,17 +130,28 @@ pub(crate) struct ObjectFrame<'a> {
 
 impl<'a> ObjectFrame<'a> {
     pub(crate) fn new(instance: &'a ObjectInstance, frame: &QueryFrame) -> Self {
-        let inv_rotation = frame.rotation.transpose();
-        let to_query = DAffine3 {
-            matrix3: inv_rotation * instance.to_world.matrix3,
-            translation: inv_rotation * (instance.to_world.translation - frame.position),
+        let to_query = if frame.axis_aligned {
+            DAffine3 {
+                matrix3: instance.to_world.matrix3,
+                translation: instance.to_world.translation - frame.position,
+            }
+        } else {
+            let inv_rotation = frame.rotation.transpose();
+            DAffine3 {
+                matrix3: inv_rotation * instance.to_world.matrix3,
+                translation: inv_rotation * (instance.to_world.translation - frame.position),
+            }
         };
         // Subtract in world space first: far from the origin (1e7 and beyond) this keeps the
         // local cursor accurate to the object's own scale, not to the world's.
         let local_position =
             instance.from_world.matrix3 * (frame.position - instance.to_world.translation);
         // Query frame to local: from_world ∘ rotation. Its absolute value bounds the cube.
-        let m = instance.from_world.matrix3 * frame.rotation;
+        let m = if frame.axis_aligned {
+            instance.from_world.matrix3
+        } else {
+            instance.from_world.matrix3 * frame.rotation
+        };
         let abs = DMat3::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
         let extent = abs * DVec3::splat(frame.h);
         // Rounding in `local_position` and in the query-frame vertices is far below this
@@ -147,6 +169,7 @@ impl<'a> ObjectFrame<'a> {
         Self {
             instance,
             to_query,
+            translation_only: to_query.matrix3 == DMat3::IDENTITY,
             local_position,
             local_min: local_position - extent - slack,
             local_max: local_position + extent + slack,
@@ -157,8 +180,13 @@ impl<'a> ObjectFrame<'a> {
 
     #[inline]
     pub(crate) fn vertex(&self, position_index: u32) -> DVec3 {
-        self.to_query
-            .transform_point3(self.instance.mesh.positions[position_index as usize].as_dvec3())
+        let v = self.instance.mesh.positions[position_index as usize].as_dvec3();
+        if self.translation_only {
+            // What the full transform computes with an identity matrix, without the products.
+            v + self.to_query.translation
+        } else {
+            self.to_query.transform_point3(v)
+        }
     }
 
     /// Lower bound of the squared world distance from the cursor to anything in a local box,
@@ -339,25 +367,29 @@ impl<'s> FrameCache<'s> {
         }
     }
 
+    /// The frame of `slot`'s object, built on first use. With more objects than entries the
+    /// last entry is rebuilt for each further object (a frame only depends on its inputs).
     #[inline]
     pub(crate) fn get(
         &mut self,
         snapshot: &'s Snapshot,
         slot: u32,
         frame: &QueryFrame,
-    ) -> ObjectFrame<'s> {
-        for entry in self.entries[..self.len].iter().flatten() {
-            if entry.0 == slot {
-                return entry.1;
+    ) -> &ObjectFrame<'s> {
+        let found = self.entries[..self.len]
+            .iter()
+            .position(|e| e.as_ref().is_some_and(|e| e.0 == slot));
+        let at = match found {
+            Some(at) => at,
+            None => {
+                let instance = snapshot.slot(slot).expect("candidate slots are live");
+                let at = self.len.min(self.entries.len() - 1);
+                self.entries[at] = Some((slot, ObjectFrame::new(instance, frame)));
+                self.len = at + 1;
+                at
             }
-        }
-        let instance = snapshot.slot(slot).expect("candidate slots are live");
-        let built = ObjectFrame::new(instance, frame);
-        if self.len < self.entries.len() {
-            self.entries[self.len] = Some((slot, built));
-            self.len += 1;
-        }
-        built
+        };
+        &self.entries[at].as_ref().expect("filled above").1
     }
 }
 
