@@ -8,10 +8,12 @@
 use glam::{DVec3, Vec3, Vec3A, Vec4};
 use obvhs::{
     BvhBuildParams, aabb::Aabb, bvh2::Bvh2, bvh2::reinsertion::ReinsertionOptimizer,
-    cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh, cwbvh::node::CwBvhNode, ploc::PlocBuilder,
+    cwbvh::node::CwBvhNode, ploc::PlocBuilder,
 };
 
 use crate::mesh::Topology;
+
+mod collapse;
 
 /// An axis-aligned box in mesh-local `f32` coordinates (relative to the mesh centre).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -92,8 +94,9 @@ impl WideTree {
             .iter()
             .map(|b| Aabb::new(b.min - pad, b.max + pad))
             .collect();
-        // obvhs's `build_cwbvh` without its ray-octant child ordering (our traversals order
-        // children by distance) and without its debug-build validation pass.
+        // obvhs's PLOC build and reinsertion, then our greedy collapse into wide nodes
+        // (`collapse`): no ray-octant child ordering (our traversals order children by
+        // distance) and no cost table.
         let mut binary = PlocBuilder::with_capacity(padded.len()).build(
             params.ploc_search_distance,
             &padded,
@@ -102,17 +105,11 @@ impl WideTree {
             params.search_depth_threshold,
         );
         ReinsertionOptimizer::default().run(&mut binary, params.reinsertion_batch_ratio, None);
-        let wide = bvh2_to_cwbvh(&binary, params.max_prims_per_leaf.clamp(1, 3), false, false);
+        let bounds = *binary.nodes[0].aabb();
+        let (mut nodes, order) = collapse::collapse(&binary, params.max_prims_per_leaf.clamp(1, 3));
         drop(binary);
-        let mut nodes = wide.nodes;
         nodes.shrink_to_fit();
-        (
-            WideTree {
-                nodes,
-                bounds: wide.total_aabb,
-            },
-            wide.primitive_indices,
-        )
+        (WideTree { nodes, bounds }, order)
     }
 
     fn bounds(&self) -> LocalAabb {

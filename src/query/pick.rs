@@ -414,7 +414,7 @@ pub(crate) fn best_of_kinds_from<'s>(
         let object = frames.get(snapshot, slot, frame);
         for &kind in kinds {
             search_kind(
-                &object,
+                object,
                 slot,
                 kind,
                 request.priority,
