@@ -582,6 +582,48 @@ fn arc_centre_on_a_coarse_tessellation() {
 }
 
 #[test]
+fn arc_centre_outside_the_arcs_box() {
+    // A lone 90° arc from 30° to 120° (radius 2 about the origin): its box spans y ∈ [1, 2],
+    // so the centre lies outside it, and outside the object's box.
+    let points: Vec<DVec3> = (0..=6)
+        .map(|k| {
+            let a = (30.0 + 15.0 * k as f64).to_radians();
+            DVec3::new(2.0 * a.cos(), 2.0 * a.sin(), 0.0)
+        })
+        .collect();
+    let mut scene = Scene::new();
+    let mesh = add_mesh(&mut scene, &points, &[], Some(&[(0..=6).collect()]));
+    scene
+        .add_object(
+            mesh,
+            DAffine3::from_translation(DVec3::new(5.0, 0.0, 0.0)),
+            0,
+        )
+        .unwrap();
+    let snapshot = scene.commit();
+    let centre = DVec3::new(5.0, 0.0, 0.0);
+    let desc = world_desc(modes(&[SnapMode::Center]), 0.1);
+    let near = centre + DVec3::new(0.03, 0.02, 0.0);
+    for coherence in [true, false] {
+        let mut ctx = SnapContext::new();
+        ctx.coherence = coherence;
+        let s = snap_at(&snapshot, &desc, near, &mut ctx).expect("the arc's centre");
+        assert_eq!(s.mode, SnapMode::Center);
+        assert_close(s.point, centre, 1e-5);
+        // Along a short path and back: the kept lists and the neutral zone find it too.
+        for k in 0..20 {
+            let p = near + DVec3::new(0.01 * k as f64, 0.0, 0.0);
+            let fast = snap_at(&snapshot, &desc, p, &mut ctx);
+            let mut oracle = SnapContext::new();
+            let mut slow = Vec::new();
+            let slow_snap =
+                snap_brute_force(&snapshot, &desc, p, &mut oracle, true, &mut slow).unwrap();
+            assert_eq!(fast, slow_snap, "at {p}");
+        }
+    }
+}
+
+#[test]
 fn exact_circle_data_replaces_the_fit() {
     // Two segments (too coarse to fit) of an arc of radius 2 about (10, 0).
     let pts = [

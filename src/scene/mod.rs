@@ -211,6 +211,14 @@ impl Snapshot {
     pub(crate) fn slot(&self, slot: u32) -> Option<&ObjectInstance> {
         self.objects.get(slot as usize)?.as_ref()
     }
+
+    /// Live objects with their slots, in slot order.
+    pub(crate) fn slots(&self) -> impl Iterator<Item = (u32, &ObjectInstance)> {
+        self.objects
+            .iter()
+            .enumerate()
+            .filter_map(|(slot, o)| o.as_ref().map(|o| (slot as u32, o)))
+    }
 }
 
 /// A scene being edited. Single-threaded; see [`SharedScene`] for concurrent use.
@@ -519,13 +527,18 @@ fn world_box(mesh: &Mesh, transform: &DAffine3) -> Option<(DVec3, DVec3)> {
     }
     let to_world = *transform * DAffine3::from_translation(mesh.centre);
     let (lo, hi) = (mesh.bounds.min.as_dvec3(), mesh.bounds.max.as_dvec3());
+    Some(box_to_world(&to_world, lo, hi))
+}
+
+/// A world box containing the box `[lo, hi]` of mesh storage coordinates under `to_world`.
+pub(crate) fn box_to_world(to_world: &DAffine3, lo: DVec3, hi: DVec3) -> (DVec3, DVec3) {
     let centre = to_world.transform_point3((lo + hi) * 0.5);
     let half = (hi - lo) * 0.5;
     let m = to_world.matrix3;
     let extent = m.x_axis.abs() * half.x + m.y_axis.abs() * half.y + m.z_axis.abs() * half.z;
     // Widen by a few ulps of the coordinates so rounding never puts geometry outside the box.
     let slack = (centre.abs() + extent) * 4.0 * f64::EPSILON;
-    Some((centre - extent - slack, centre + extent + slack))
+    (centre - extent - slack, centre + extent + slack)
 }
 
 /// A scene shared between threads: edits and commits are serialized by a mutex; queries read

@@ -11,7 +11,7 @@ use super::features::MeshFeatures;
 use super::gather::Gathered;
 use crate::error::{Error, Result};
 use crate::mesh::Mesh;
-use crate::scene::{MeshId, ObjectId, ObjectInstance};
+use crate::scene::{MeshId, ObjectId, ObjectInstance, Snapshot};
 
 /// How many recently hovered straight edges extension and parallel snaps remember (as
 /// FreeCAD's `lastObj`).
@@ -142,6 +142,18 @@ pub struct SnapContext {
     pub(crate) kept: super::kept::KeptGather,
     /// Bumped when exact circle data changes (the features, and so the neutral zone).
     feature_revision: u64,
+    /// Objects whose features reach outside their boxes, for the snapshot it was made for.
+    feature_reach: FeatureReach,
+}
+
+/// The objects of a snapshot whose snap features reach outside the object's own box (see
+/// [`MeshFeatures::overhang`]), each with the world box of its features: searches that find
+/// objects near the cursor through the object tree add those whose feature box is near.
+#[derive(Debug, Default)]
+pub(crate) struct FeatureReach {
+    /// (scene, commit, feature revision, fit tolerance bits) it was made for.
+    key: Option<(u64, u64, u64, u64)>,
+    pub boxes: Vec<(u32, DVec3, DVec3)>,
 }
 
 impl std::fmt::Debug for SnapContext {
@@ -180,6 +192,7 @@ impl SnapContext {
             zone: super::zone::ZoneState::default(),
             kept: super::kept::KeptGather::default(),
             feature_revision: 0,
+            feature_reach: FeatureReach::default(),
         }
     }
 
@@ -212,6 +225,33 @@ impl SnapContext {
         self.last = None;
         self.feature_revision += 1;
         Ok(())
+    }
+
+    /// The objects of `snapshot` whose features reach outside their boxes, with the world
+    /// boxes of those features. Made once per commit (and circle data or fit tolerance): that
+    /// builds the features of every mesh in the scene, once per mesh for this context.
+    pub(crate) fn feature_reach(&mut self, snapshot: &Snapshot) -> &[(u32, DVec3, DVec3)] {
+        let key = (
+            snapshot.scene_serial(),
+            snapshot.commit_number(),
+            self.feature_revision,
+            self.circle_fit_tolerance.to_bits(),
+        );
+        if self.feature_reach.key != Some(key) {
+            let mut boxes = std::mem::take(&mut self.feature_reach.boxes);
+            boxes.clear();
+            for (slot, instance) in snapshot.slots() {
+                if let Some((lo, hi)) = self.features(instance).overhang {
+                    let (lo, hi) = crate::scene::box_to_world(&instance.to_world, lo, hi);
+                    boxes.push((slot, lo, hi));
+                }
+            }
+            self.feature_reach = FeatureReach {
+                key: Some(key),
+                boxes,
+            };
+        }
+        &self.feature_reach.boxes
     }
 
     pub(crate) fn feature_revision(&self) -> u64 {

@@ -114,6 +114,10 @@ pub(crate) struct MeshFeatures {
     /// Every node's box contains its children's: a walk with a bound that grows with the box
     /// then reaches exactly the leaves whose own bound passes.
     pub nested: bool,
+    /// The box (storage coordinates) of all features when some lie outside the mesh's own box:
+    /// the centre of an arc, the far side of a circle given for an edge. Searches that find
+    /// objects by their boxes must also look at this one.
+    pub overhang: Option<(DVec3, DVec3)>,
 }
 
 fn storage(mesh: &Mesh, i: u32) -> DVec3 {
@@ -229,6 +233,7 @@ impl MeshFeatures {
                 outward_f32_box(lo, hi)
             })
             .collect();
+        let overhang = overhang(mesh, &boxes);
         let (tree, features) = if boxes.is_empty() {
             (Tree::default(), features)
         } else {
@@ -251,8 +256,21 @@ impl MeshFeatures {
             features,
             tree,
             nested,
+            overhang,
         }
     }
+}
+
+/// The union of the feature boxes, when it is not inside the mesh's box.
+fn overhang(mesh: &Mesh, boxes: &[Aabb]) -> Option<(DVec3, DVec3)> {
+    let mut union = Aabb::empty();
+    for b in boxes {
+        union = union.union(b);
+    }
+    let (lo, hi) = (union.min.as_dvec3(), union.max.as_dvec3());
+    let (mesh_lo, mesh_hi) = (mesh.bounds.min.as_dvec3(), mesh.bounds.max.as_dvec3());
+    let inside = mesh_lo.cmple(lo).all() && hi.cmple(mesh_hi).all();
+    (!boxes.is_empty() && (mesh.bounds.is_empty() || !inside)).then_some((lo, hi))
 }
 
 /// Whether every inner node's box contains both children's boxes.

@@ -229,12 +229,14 @@ pub(super) fn objects_meeting(
 }
 
 /// Slots of the needed objects whose world boxes come within `r` of `centre`, found through
-/// the object tree (appended to `slots`).
+/// the object tree, and of those in `reach` (objects with their feature boxes, see
+/// [`SnapContext::feature_reach`]) whose feature box does; sorted, without repeats.
 pub(super) fn ball_objects(
     snapshot: &Snapshot,
     setup: &Setup,
     centre: DVec3,
     r: f64,
+    reach: &[(u32, DVec3, DVec3)],
     counters: &mut TraversalCounters,
     slots: &mut Vec<u32>,
 ) {
@@ -272,6 +274,14 @@ pub(super) fn ball_objects(
             }
         },
     );
+    for &(slot, lo, hi) in reach {
+        let needed = snapshot.slot(slot).is_some_and(|o| object_needed(o, setup));
+        if needed && geom::distance_squared_point_aabb(centre, lo, hi) <= prune(r) {
+            slots.push(slot);
+        }
+    }
+    slots.sort_unstable();
+    slots.dedup();
 }
 
 /// Accelerated gathering.
@@ -301,7 +311,20 @@ pub(crate) fn gather(
         v.clear();
     }
     if setup.need_region && !skip_ball {
-        ball_objects(snapshot, setup, setup.position, r, counters, &mut slots);
+        let reach = if setup.need_features {
+            ctx.feature_reach(snapshot)
+        } else {
+            &[]
+        };
+        ball_objects(
+            snapshot,
+            setup,
+            setup.position,
+            r,
+            reach,
+            counters,
+            &mut slots,
+        );
     }
     if let Some(n) = setup.line_normal() {
         let (rr, o, inv) = (setup.radius, setup.position, n.recip());

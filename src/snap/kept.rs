@@ -340,7 +340,20 @@ fn build_ball(
     let mut slots = std::mem::take(&mut spare.slots);
     let mut walk = std::mem::take(&mut spare.walk);
     slots.clear();
-    ball_objects(snapshot, setup, centre, reach, counters, &mut slots);
+    let feature_reach = if setup.need_features {
+        ctx.feature_reach(snapshot)
+    } else {
+        &[]
+    };
+    ball_objects(
+        snapshot,
+        setup,
+        centre,
+        reach,
+        feature_reach,
+        counters,
+        &mut slots,
+    );
     slots.sort_unstable();
     for &slot in &slots {
         let instance = snapshot.slot(slot).expect("gathered slots are live");

@@ -340,6 +340,17 @@ fn feature_clearance(
             }
         },
     );
+    // Objects whose features reach outside their boxes (arc centres) are near through those.
+    for &(slot, lo, hi) in ctx.feature_reach(snapshot) {
+        let needed = snapshot
+            .slot(slot)
+            .is_some_and(|o| o.mask & setup.desc.object_mask != 0);
+        if needed && geom::distance_squared_point_aabb(p, lo, hi) <= cap * cap * (1.0 + 1e-9) {
+            slots.push(slot);
+        }
+    }
+    slots.sort_unstable();
+    slots.dedup();
     let mut nearest = cap;
     for slot in slots {
         let instance = snapshot.slot(slot).expect("gathered slots are live");
