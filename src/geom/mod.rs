@@ -213,7 +213,8 @@ pub fn cube_overlaps_triangle(h: f64, a: DVec3, b: DVec3, c: DVec3) -> bool {
 ///
 /// Returns the ray parameter `t` of the hit in `[t_min, t_max]`, or `None`. Both faces count.
 /// Watertight means a ray through a shared edge or vertex of a closed mesh never slips between
-/// the triangles.
+/// the triangles. For many triangles against one ray, [`ShearedRay`] does the per-ray part
+/// once (with the same arithmetic, so the same results).
 pub fn ray_triangle(
     origin: DVec3,
     dir: DVec3,
@@ -223,54 +224,88 @@ pub fn ray_triangle(
     t_min: f64,
     t_max: f64,
 ) -> Option<f64> {
-    // Permute so the largest direction component is z.
-    let abs = dir.abs();
-    let kz = if abs.x > abs.y {
-        if abs.x > abs.z { 0 } else { 2 }
-    } else if abs.y > abs.z {
-        1
-    } else {
-        2
-    };
-    let mut kx = (kz + 1) % 3;
-    let mut ky = (kx + 1) % 3;
-    if dir[kz] < 0.0 {
-        std::mem::swap(&mut kx, &mut ky);
+    ShearedRay::new(origin, dir)?.hit(a, b, c, t_min, t_max)
+}
+
+/// A ray prepared for [`ray_triangle`]: the axis of its largest direction component and the
+/// shear that maps the direction onto that axis.
+#[derive(Clone, Copy, Debug)]
+pub struct ShearedRay {
+    origin: DVec3,
+    kx: usize,
+    ky: usize,
+    kz: usize,
+    sx: f64,
+    sy: f64,
+    sz: f64,
+}
+
+impl ShearedRay {
+    /// The prepared ray, or `None` for a zero (or NaN) direction, which meets nothing.
+    #[inline]
+    pub fn new(origin: DVec3, dir: DVec3) -> Option<Self> {
+        // Permute so the largest direction component is z.
+        let abs = dir.abs();
+        let kz = if abs.x > abs.y {
+            if abs.x > abs.z { 0 } else { 2 }
+        } else if abs.y > abs.z {
+            1
+        } else {
+            2
+        };
+        let mut kx = (kz + 1) % 3;
+        let mut ky = (kx + 1) % 3;
+        if dir[kz] < 0.0 {
+            std::mem::swap(&mut kx, &mut ky);
+        }
+        if dir[kz] == 0.0 || dir[kz].is_nan() {
+            return None;
+        }
+        let sz = 1.0 / dir[kz];
+        Some(Self {
+            origin,
+            kx,
+            ky,
+            kz,
+            sx: dir[kx] * sz,
+            sy: dir[ky] * sz,
+            sz,
+        })
     }
-    if dir[kz] == 0.0 {
-        return None;
+
+    /// [`ray_triangle`] for this ray.
+    #[inline]
+    pub fn hit(&self, a: DVec3, b: DVec3, c: DVec3, t_min: f64, t_max: f64) -> Option<f64> {
+        let (kx, ky, kz, sx, sy, sz) = (self.kx, self.ky, self.kz, self.sx, self.sy, self.sz);
+        let a = (a - self.origin).to_array();
+        let b = (b - self.origin).to_array();
+        let c = (c - self.origin).to_array();
+        let ax = a[kx] - sx * a[kz];
+        let ay = a[ky] - sy * a[kz];
+        let bx = b[kx] - sx * b[kz];
+        let by = b[ky] - sy * b[kz];
+        let cx = c[kx] - sx * c[kz];
+        let cy = c[ky] - sy * c[kz];
+        let u = cx * by - cy * bx;
+        let v = ax * cy - ay * cx;
+        let w = bx * ay - by * ax;
+        if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
+            return None;
+        }
+        let det = u + v + w;
+        if det == 0.0 || det.is_nan() {
+            return None;
+        }
+        let az = sz * a[kz];
+        let bz = sz * b[kz];
+        let cz = sz * c[kz];
+        let t_scaled = u * az + v * bz + w * cz;
+        let t = t_scaled / det;
+        if t.is_nan() || t < t_min || t > t_max {
+            return None;
+        }
+        Some(t)
     }
-    let sz = 1.0 / dir[kz];
-    let sx = dir[kx] * sz;
-    let sy = dir[ky] * sz;
-    let a = a - origin;
-    let b = b - origin;
-    let c = c - origin;
-    let ax = a[kx] - sx * a[kz];
-    let ay = a[ky] - sy * a[kz];
-    let bx = b[kx] - sx * b[kz];
-    let by = b[ky] - sy * b[kz];
-    let cx = c[kx] - sx * c[kz];
-    let cy = c[ky] - sy * c[kz];
-    let u = cx * by - cy * bx;
-    let v = ax * cy - ay * cx;
-    let w = bx * ay - by * ax;
-    if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
-        return None;
-    }
-    let det = u + v + w;
-    if det == 0.0 || det.is_nan() {
-        return None;
-    }
-    let az = sz * a[kz];
-    let bz = sz * b[kz];
-    let cz = sz * c[kz];
-    let t_scaled = u * az + v * bz + w * cz;
-    let t = t_scaled / det;
-    if t.is_nan() || t < t_min || t > t_max {
-        return None;
-    }
-    Some(t)
 }
 
 /// Closest points between the segment `a`–`b` and the line through `origin` with direction

@@ -836,6 +836,9 @@ pub(crate) fn is_inside(object: &ObjectFrame<'_>, counters: &mut TraversalCounte
     let mut votes = 0;
     for dir in INSIDE_DIRECTIONS {
         let inv = dir.recip();
+        let Some(sheared) = geom::ShearedRay::new(origin, dir) else {
+            continue;
+        };
         let mut crossings = 0u32;
         let mut unbounded = f64::INFINITY;
         traverse(
@@ -850,15 +853,7 @@ pub(crate) fn is_inside(object: &ObjectFrame<'_>, counters: &mut TraversalCounte
                 for i in first..first + count {
                     let c = trees.face_corners[i];
                     let p = |k: u32| mesh.positions[k as usize].as_dvec3();
-                    if let Some(t) = geom::ray_triangle(
-                        origin,
-                        dir,
-                        p(c[0]),
-                        p(c[1]),
-                        p(c[2]),
-                        0.0,
-                        f64::INFINITY,
-                    ) {
+                    if let Some(t) = sheared.hit(p(c[0]), p(c[1]), p(c[2]), 0.0, f64::INFINITY) {
                         if t > 0.0 {
                             crossings += 1;
                         }

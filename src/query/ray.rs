@@ -97,6 +97,7 @@ pub(crate) fn object_surface_hit(
         .max(mesh.bounds.max.abs())
         .max_element() as f64;
     let query = RayQuery::new(local_origin, local_dir, t_max, extent);
+    let sheared = geom::ShearedRay::new(local_origin, local_dir)?;
     let mut best_t = t_max;
     let mut best: Option<(f64, u32)> = None;
     trees
@@ -105,15 +106,7 @@ pub(crate) fn object_surface_hit(
             for i in first..first + count {
                 let c = trees.face_corners[i];
                 let p = |k: u32| mesh.positions[k as usize].as_dvec3();
-                if let Some(t) = geom::ray_triangle(
-                    local_origin,
-                    local_dir,
-                    p(c[0]),
-                    p(c[1]),
-                    p(c[2]),
-                    0.0,
-                    *best_t,
-                ) {
+                if let Some(t) = sheared.hit(p(c[0]), p(c[1]), p(c[2]), 0.0, *best_t) {
                     let better = match best {
                         None => true,
                         Some((bt, bi)) => {
