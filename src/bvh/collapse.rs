@@ -1,12 +1,13 @@
 //! Collapsing a binary tree into 8-wide compressed nodes.
 //!
-//! Each wide node takes the two children of a binary node and keeps opening the child with
-//! the largest surface area (replacing it by its two children) until it has eight children or
-//! only single primitives are left; a child with at most `max_leaf` primitives becomes a leaf,
-//! any other child a wide node of its own. This is the greedy collapse of CPU ray tracers. The
+//! Each wide node starts from the two children of a binary node and fills its eight slots
+//! greedily (see [`open_children`]): a child small enough to fit the free slots as leaves is
+//! replaced by them, else the widest child that needs a node of its own is opened, else leaves
+//! are split while that pays. This is the greedy collapse of CPU ray tracers plus the packing
+//! that keeps the bottom of the tree from filling with nodes of two or three children. The
 //! cost-optimal collapse of the compressed-wide-BVH paper (obvhs's `bvh2_to_cwbvh`) keeps a
-//! table of seven decisions per binary node, 56 bytes per primitive, and took a quarter of a
-//! mesh build; the greedy one needs a primitive count per binary node and no table.
+//! table of seven decisions per binary node (112 MB for a million triangles) and took a
+//! sixth of a mesh build's instructions; this one needs two numbers per binary node.
 //!
 //! The nodes use obvhs's [`CwBvhNode`] layout and quantization: the node's box corner `p`, a
 //! power-of-two step `e` per axis with `255 · e` at least the box extent, and child planes
@@ -31,7 +32,7 @@ pub(crate) fn collapse(bvh2: &Bvh2, max_leaf: u32) -> (Vec<CwBvhNode>, Vec<u32>)
     if binary.is_empty() {
         return (Vec::new(), Vec::new());
     }
-    let counts = subtree_counts(bvh2);
+    let sizes = subtree_sizes(bvh2, max_leaf);
     let mut nodes = Vec::with_capacity(binary.len() / 8 + 1);
     nodes.push(CwBvhNode::default());
     let mut order = Vec::with_capacity(bvh2.primitive_indices.len());
@@ -39,7 +40,7 @@ pub(crate) fn collapse(bvh2: &Bvh2, max_leaf: u32) -> (Vec<CwBvhNode>, Vec<u32>)
     let mut work = vec![(0u32, 0u32)];
     let mut leaf_stack = Vec::new();
     while let Some((wide, index)) = work.pop() {
-        let (children, n) = open_children(bvh2, &counts, max_leaf, index);
+        let (children, n) = open_children(bvh2, &sizes, max_leaf, index);
         let node_box = *binary[index as usize].aabb();
         let mut node = quantization(&node_box);
         let rcp_e = step_reciprocals(&node);
@@ -62,7 +63,7 @@ pub(crate) fn collapse(bvh2: &Bvh2, max_leaf: u32) -> (Vec<CwBvhNode>, Vec<u32>)
             node.child_max_x[slot] = hi.x as u8;
             node.child_max_y[slot] = hi.y as u8;
             node.child_max_z[slot] = hi.z as u8;
-            let count = counts[child as usize];
+            let count = sizes.count[child as usize];
             // The binary tree has one primitive per leaf, so a binary leaf is always within
             // `max_leaf` and every larger child can be opened.
             debug_assert!(count <= max_leaf || !binary[child as usize].is_leaf());
@@ -94,10 +95,20 @@ pub(crate) fn collapse(bvh2: &Bvh2, max_leaf: u32) -> (Vec<CwBvhNode>, Vec<u32>)
     (nodes, order)
 }
 
-/// The children of the wide node standing for binary node `index`, in tree order: its two
-/// children, then repeatedly the internal child of largest surface area opened into its two,
-/// up to eight. A binary leaf as the root stands alone.
-fn open_children(bvh2: &Bvh2, counts: &[u32], max_leaf: u32, index: u32) -> ([u32; 8], usize) {
+/// The children of the wide node standing for binary node `index`, in tree order, from its
+/// two children up to eight:
+///
+/// 1. A child that would need a wide node of its own (more than `max_leaf` primitives) but
+///    whose primitives fit in the free slots as leaves (`cover`: the fewest subtrees of at
+///    most `max_leaf` primitives it splits into) is replaced by those leaves: otherwise the
+///    bottom of the tree fills with nodes of two or three children.
+/// 2. Else the widest child (surface area) that needs a node of its own is opened into its
+///    two children.
+/// 3. Else a leaf child is split when its two halves, each tested on its own, cost less than
+///    the leaf (per visit, a primitive costs 1 and a leaf `LEAF_VISIT`), widest first.
+///
+/// A binary leaf as the root stands alone.
+fn open_children(bvh2: &Bvh2, sizes: &Sizes, max_leaf: u32, index: u32) -> ([u32; 8], usize) {
     let binary = &bvh2.nodes;
     let node = &binary[index as usize];
     let mut children = [0u32; 8];
@@ -108,28 +119,43 @@ fn open_children(bvh2: &Bvh2, counts: &[u32], max_leaf: u32, index: u32) -> ([u3
     children[0] = node.first_index;
     children[1] = node.first_index + 1;
     let mut n = 2;
-    while n < 8 {
-        let mut widest: Option<(usize, f32)> = None;
+    let needs_node = |c: u32| sizes.count[c as usize] > max_leaf;
+    loop {
+        let free = 8 - n;
+        let absorbable = children[..n]
+            .iter()
+            .position(|&c| needs_node(c) && sizes.cover[c as usize] as usize <= free + 1);
+        if let Some(k) = absorbable {
+            let mut leaves = [0u32; 8];
+            let m = leaf_cover(bvh2, sizes, max_leaf, children[k], &mut leaves);
+            children.copy_within(k + 1..n, k + m);
+            children[k..k + m].copy_from_slice(&leaves[..m]);
+            n += m - 1;
+            continue;
+        }
+        if n == 8 {
+            break;
+        }
+        let mut widest: Option<(usize, (bool, f32))> = None;
         for (k, &c) in children[..n].iter().enumerate() {
             let child = &binary[c as usize];
             if child.is_leaf() {
                 continue;
             }
             let area = child.aabb().half_area();
-            let count = counts[c as usize];
-            if count <= max_leaf {
-                // A leaf child: opened only when its two halves, each tested on its own, cost
-                // less than the leaf (per visit, a primitive costs 1 and a leaf LEAF_VISIT).
+            let big = needs_node(c);
+            if !big {
                 let (l, r) = (child.first_index as usize, child.first_index as usize + 1);
                 let (al, ar) = (binary[l].aabb().half_area(), binary[r].aabb().half_area());
-                let opened =
-                    al * (counts[l] as f32 + LEAF_VISIT) + ar * (counts[r] as f32 + LEAF_VISIT);
-                if opened >= area * (count as f32 + LEAF_VISIT) {
+                let (cl, cr) = (sizes.count[l] as f32, sizes.count[r] as f32);
+                let opened = al * (cl + LEAF_VISIT) + ar * (cr + LEAF_VISIT);
+                if opened >= area * (sizes.count[c as usize] as f32 + LEAF_VISIT) {
                     continue;
                 }
             }
-            if widest.is_none_or(|(_, a)| area > a) {
-                widest = Some((k, area));
+            let rank = (big, area);
+            if widest.is_none_or(|(_, best)| rank > best) {
+                widest = Some((k, rank));
             }
         }
         let Some((k, _)) = widest else { break };
@@ -140,6 +166,28 @@ fn open_children(bvh2: &Bvh2, counts: &[u32], max_leaf: u32, index: u32) -> ([u3
         n += 1;
     }
     (children, n)
+}
+
+/// The subtrees of at most `max_leaf` primitives that binary node `index` splits into (its
+/// cover, at most eight), left to right, into `out`; returns how many.
+fn leaf_cover(bvh2: &Bvh2, sizes: &Sizes, max_leaf: u32, index: u32, out: &mut [u32; 8]) -> usize {
+    let mut stack = [0u32; 16];
+    let (mut depth, mut m) = (1, 0);
+    stack[0] = index;
+    while depth > 0 {
+        depth -= 1;
+        let i = stack[depth];
+        if sizes.count[i as usize] <= max_leaf {
+            out[m] = i;
+            m += 1;
+        } else {
+            let first = bvh2.nodes[i as usize].first_index;
+            stack[depth] = first + 1;
+            stack[depth + 1] = first;
+            depth += 2;
+        }
+    }
+    m
 }
 
 /// The node's corner and per-axis steps: the least power of two `e` with `255 · e` at least
@@ -180,10 +228,16 @@ fn leaf_primitives(bvh2: &Bvh2, index: u32, stack: &mut Vec<u32>, order: &mut Ve
     }
 }
 
-/// The number of primitives under each binary node.
-fn subtree_counts(bvh2: &Bvh2) -> Vec<u32> {
+/// Per binary node: the primitives under it, and its cover (see [`open_children`]).
+struct Sizes {
+    count: Vec<u32>,
+    cover: Vec<u32>,
+}
+
+/// The [`Sizes`] of every binary node.
+fn subtree_sizes(bvh2: &Bvh2, max_leaf: u32) -> Sizes {
     let binary = &bvh2.nodes;
-    // Parents before children (depth-first preorder), then counts from the children up.
+    // Parents before children (depth-first preorder), then sizes from the children up.
     let mut preorder = Vec::with_capacity(binary.len());
     let mut stack = vec![0u32];
     while let Some(i) = stack.pop() {
@@ -194,16 +248,25 @@ fn subtree_counts(bvh2: &Bvh2) -> Vec<u32> {
             stack.push(node.first_index + 1);
         }
     }
-    let mut counts = vec![0u32; binary.len()];
+    let mut count = vec![0u32; binary.len()];
+    let mut cover = vec![0u32; binary.len()];
     for &i in preorder.iter().rev() {
         let node = &binary[i as usize];
-        counts[i as usize] = if node.is_leaf() {
-            node.prim_count
+        let i = i as usize;
+        if node.is_leaf() {
+            count[i] = node.prim_count;
+            cover[i] = 1;
         } else {
-            counts[node.first_index as usize] + counts[node.first_index as usize + 1]
-        };
+            let (l, r) = (node.first_index as usize, node.first_index as usize + 1);
+            count[i] = count[l] + count[r];
+            cover[i] = if count[i] <= max_leaf {
+                1
+            } else {
+                cover[l].saturating_add(cover[r])
+            };
+        }
     }
-    counts
+    Sizes { count, cover }
 }
 
 #[cfg(test)]
