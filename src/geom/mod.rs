@@ -42,7 +42,7 @@ pub enum TriangleRegion {
 ///
 /// Works for degenerate triangles too (the result is then a closest point on the degenerate
 /// shape, up to rounding).
-#[inline]
+#[inline(always)]
 pub fn closest_point_on_triangle(
     p: DVec3,
     a: DVec3,
@@ -274,7 +274,7 @@ impl ShearedRay {
     }
 
     /// [`ray_triangle`] for this ray.
-    #[inline]
+    #[inline(always)]
     pub fn hit(&self, a: DVec3, b: DVec3, c: DVec3, t_min: f64, t_max: f64) -> Option<f64> {
         let (kx, ky, kz, sx, sy, sz) = (self.kx, self.ky, self.kz, self.sx, self.sy, self.sz);
         let a = (a - self.origin).to_array();

@@ -449,6 +449,35 @@ fn search_kind(
     best: &mut Option<Candidate>,
     counters: &mut TraversalCounters,
 ) {
+    // One walk per kind, each with its evaluation inlined in the leaf loop: no call and no
+    // kind dispatch per primitive.
+    match kind {
+        EntityKind::Vertex => {
+            search_with(object, slot, kind, priority, best, counters, |i, key| {
+                object.vertex_hit(frame, i, key, true)
+            })
+        }
+        EntityKind::Edge => search_with(object, slot, kind, priority, best, counters, |i, key| {
+            object.edge_hit(frame, i, key, true)
+        }),
+        EntityKind::Face => search_with(object, slot, kind, priority, best, counters, |i, key| {
+            object.face_hit(frame, i, key, true)
+        }),
+        EntityKind::Interior => {}
+    }
+}
+
+/// [`search_kind`] with the kind's evaluation `evaluate(primitive slot, key)`.
+#[inline(always)]
+fn search_with(
+    object: &ObjectFrame<'_>,
+    slot: u32,
+    kind: EntityKind,
+    priority: Priority,
+    best: &mut Option<Candidate>,
+    counters: &mut TraversalCounters,
+    evaluate: impl Fn(usize, f64) -> Option<Hit>,
+) {
     let Some(tree) = object.instance.mesh.trees.tree(kind) else {
         return;
     };
@@ -458,7 +487,7 @@ fn search_kind(
     let query = object.region_query();
     tree.walk_region(&query, &mut best_key, counters, |first, count, key| {
         for i in first..first + count {
-            if let Some(hit) = object.primitive(frame, kind, i, *key, true) {
+            if let Some(hit) = evaluate(i, *key) {
                 offer(
                     best,
                     priority,
@@ -498,8 +527,9 @@ impl ObjectFrame<'_> {
 
     /// Exact evaluation of primitive slot `i` of the `kind` tree: the hit (nearest point,
     /// distance, element) when its squared distance is at most `key` and, if `in_region` is
-    /// set, it meets the region. The one place where primitives are evaluated, so fresh picks,
-    /// pick-all and the coherence cache agree to the last bit.
+    /// set, it meets the region. With the per-kind functions below, the one place where
+    /// primitives are evaluated, so fresh picks, pick-all and the coherence cache agree to the
+    /// last bit.
     #[inline]
     pub(crate) fn primitive(
         &self,
@@ -509,72 +539,98 @@ impl ObjectFrame<'_> {
         key: f64,
         in_region: bool,
     ) -> Option<Hit> {
-        let mesh = &self.instance.mesh;
-        let trees = &mesh.trees;
         match kind {
-            EntityKind::Vertex => {
-                let v = trees.vertex_points[i];
-                let q = self.vertex(v);
-                let distance = q.length();
-                if distance * distance > key || (in_region && !frame.contains_point(q, distance)) {
-                    return None;
-                }
-                let mut hit = skeleton(
-                    self.instance,
-                    EntityKind::Vertex,
-                    v,
-                    NO_INDEX,
-                    distance,
-                    -1.0,
-                );
-                hit.point = frame.to_world(q);
-                Some(hit)
-            }
-            EntityKind::Edge => {
-                let s = trees.edge_segments[i];
-                let (a, b) = (self.vertex(s.a), self.vertex(s.b));
-                let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
-                let distance = q.length();
-                if distance * distance > key || (in_region && !frame.meets_segment(a, b, distance))
-                {
-                    return None;
-                }
-                let mut hit = skeleton(
-                    self.instance,
-                    EntityKind::Edge,
-                    s.edge,
-                    NO_INDEX,
-                    distance,
-                    s.segment as f64 + t,
-                );
-                hit.point = frame.to_world(q);
-                Some(hit)
-            }
-            EntityKind::Face => {
-                let c = trees.face_corners[i];
-                let (a, b, cc) = (self.vertex(c[0]), self.vertex(c[1]), self.vertex(c[2]));
-                let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
-                let distance = q.length();
-                if distance * distance > key
-                    || (in_region && !frame.meets_triangle(a, b, cc, distance))
-                {
-                    return None;
-                }
-                let triangle = trees.face_triangles[i];
-                let face = mesh.topology.triangle_faces[triangle as usize];
-                let mut hit = skeleton(
-                    self.instance,
-                    EntityKind::Face,
-                    face,
-                    triangle,
-                    distance,
-                    -1.0,
-                );
-                hit.point = frame.to_world(q);
-                Some(hit)
-            }
+            EntityKind::Vertex => self.vertex_hit(frame, i, key, in_region),
+            EntityKind::Edge => self.edge_hit(frame, i, key, in_region),
+            EntityKind::Face => self.face_hit(frame, i, key, in_region),
             EntityKind::Interior => None,
         }
+    }
+
+    /// [`ObjectFrame::primitive`] for slot `i` of the vertex tree.
+    #[inline(always)]
+    pub(crate) fn vertex_hit(
+        &self,
+        frame: &QueryFrame,
+        i: usize,
+        key: f64,
+        in_region: bool,
+    ) -> Option<Hit> {
+        let v = self.instance.mesh.trees.vertex_points[i];
+        let q = self.vertex(v);
+        let distance = q.length();
+        if distance * distance > key || (in_region && !frame.contains_point(q, distance)) {
+            return None;
+        }
+        let mut hit = skeleton(
+            self.instance,
+            EntityKind::Vertex,
+            v,
+            NO_INDEX,
+            distance,
+            -1.0,
+        );
+        hit.point = frame.to_world(q);
+        Some(hit)
+    }
+
+    /// [`ObjectFrame::primitive`] for slot `i` of the edge tree.
+    #[inline(always)]
+    pub(crate) fn edge_hit(
+        &self,
+        frame: &QueryFrame,
+        i: usize,
+        key: f64,
+        in_region: bool,
+    ) -> Option<Hit> {
+        let s = self.instance.mesh.trees.edge_segments[i];
+        let (a, b) = (self.vertex(s.a), self.vertex(s.b));
+        let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
+        let distance = q.length();
+        if distance * distance > key || (in_region && !frame.meets_segment(a, b, distance)) {
+            return None;
+        }
+        let mut hit = skeleton(
+            self.instance,
+            EntityKind::Edge,
+            s.edge,
+            NO_INDEX,
+            distance,
+            s.segment as f64 + t,
+        );
+        hit.point = frame.to_world(q);
+        Some(hit)
+    }
+
+    /// [`ObjectFrame::primitive`] for slot `i` of the face tree.
+    #[inline(always)]
+    pub(crate) fn face_hit(
+        &self,
+        frame: &QueryFrame,
+        i: usize,
+        key: f64,
+        in_region: bool,
+    ) -> Option<Hit> {
+        let mesh = &self.instance.mesh;
+        let c = mesh.trees.face_corners[i];
+        let (a, b, cc) = (self.vertex(c[0]), self.vertex(c[1]), self.vertex(c[2]));
+        let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
+        let distance = q.length();
+        if distance * distance > key || (in_region && !frame.meets_triangle(a, b, cc, distance)) {
+            return None;
+        }
+        let triangle = mesh.trees.face_triangles[i];
+        let face = mesh.topology.triangle_faces[triangle as usize];
+        let mut hit = skeleton(
+            self.instance,
+            EntityKind::Face,
+            face,
+            triangle,
+            distance,
+            -1.0,
+        );
+        hit.point = frame.to_world(q);
+        Some(hit)
     }
 }
 
