@@ -624,6 +624,54 @@ fn arc_centre_outside_the_arcs_box() {
 }
 
 #[test]
+fn ray_snap_reaches_an_arc_centre_outside_the_arcs_box() {
+    // The arc of `arc_centre_outside_the_arcs_box` lifted to z = 1 (so that no working-plane
+    // crossing lands on the centre), seen along a ray through its centre, which misses the
+    // arc's box by about 1.
+    let points: Vec<DVec3> = (0..=6)
+        .map(|k| {
+            let a = (30.0 + 15.0 * k as f64).to_radians();
+            DVec3::new(2.0 * a.cos(), 2.0 * a.sin(), 1.0)
+        })
+        .collect();
+    let mut scene = Scene::new();
+    let mesh = add_mesh(&mut scene, &points, &[], Some(&[(0..=6).collect()]));
+    scene
+        .add_object(
+            mesh,
+            DAffine3::from_translation(DVec3::new(5.0, 0.0, 0.0)),
+            0,
+        )
+        .unwrap();
+    let snapshot = scene.commit();
+    let centre = DVec3::new(5.0, 0.0, 1.0);
+    let desc = world_desc(modes(&[SnapMode::Center]), 0.1);
+    let ray = Ray::new(DVec3::new(5.0, 0.0, 10.0), DVec3::new(0.0, 0.0, -1.0));
+    let mut slow = Vec::new();
+    let oracle = pickcube::snap::snap_ray_brute_force(
+        &snapshot,
+        &desc,
+        &ray,
+        &mut SnapContext::new(),
+        false,
+        &mut slow,
+    )
+    .unwrap()
+    .expect("the brute-force ray snap finds the centre");
+    assert_close(oracle.point, centre, 1e-5);
+    let mut counters = Default::default();
+    let fast = pickcube::snap::snap_ray(
+        &snapshot,
+        &desc,
+        &ray,
+        &mut SnapContext::new(),
+        &mut counters,
+    )
+    .unwrap();
+    assert_eq!(fast, Some(oracle));
+}
+
+#[test]
 fn exact_circle_data_replaces_the_fit() {
     // Two segments (too coarse to fit) of an arc of radius 2 about (10, 0).
     let pts = [

@@ -217,18 +217,22 @@ fn wants(desc: &SnapDesc) -> Wants {
 }
 
 /// The finite depth up to which geometry can lie: the sight end, or the far side of the
-/// scene's root box.
-fn depth_bound(snapshot: &Snapshot, sight: &Sight) -> Option<f64> {
+/// scene's root box and of the feature boxes in `reach` (features outside their objects' boxes,
+/// see [`SnapContext::feature_reach`]).
+fn depth_bound(snapshot: &Snapshot, sight: &Sight, reach: &[(u32, DVec3, DVec3)]) -> Option<f64> {
     let root = snapshot.tree.tree.nodes.first()?;
-    let (lo, hi) = (root.aabb.min.as_dvec3(), root.aabb.max.as_dvec3());
+    let root_box = (root.aabb.min.as_dvec3(), root.aabb.max.as_dvec3());
+    let boxes = std::iter::once(root_box).chain(reach.iter().map(|&(_, lo, hi)| (lo, hi)));
     let mut far = 0.0f64;
-    for k in 0..8 {
-        let c = DVec3::new(
-            if k & 1 == 0 { lo.x } else { hi.x },
-            if k & 2 == 0 { lo.y } else { hi.y },
-            if k & 4 == 0 { lo.z } else { hi.z },
-        );
-        far = far.max((c - sight.origin).dot(sight.dir));
+    for (lo, hi) in boxes {
+        for k in 0..8 {
+            let c = DVec3::new(
+                if k & 1 == 0 { lo.x } else { hi.x },
+                if k & 2 == 0 { lo.y } else { hi.y },
+                if k & 4 == 0 { lo.z } else { hi.z },
+            );
+            far = far.max((c - sight.origin).dot(sight.dir));
+        }
     }
     Some(far.min(sight.t_lim).max(0.0))
 }
@@ -292,8 +296,14 @@ fn feet_accelerated(
     out: &mut Vec<Foot>,
 ) {
     let want = wants(desc);
-    let tube =
-        depth_bound(snapshot, sight).and_then(|t_end| Some((t_end, tube_radius(sight, t_end)?)));
+    // Objects whose features reach outside their boxes are near the sight through those too.
+    let reach = if want.features {
+        ctx.feature_reach(snapshot).to_vec()
+    } else {
+        Vec::new()
+    };
+    let tube = depth_bound(snapshot, sight, &reach)
+        .and_then(|t_end| Some((t_end, tube_radius(sight, t_end)?)));
     if let (true, Some((t_end, h))) = (want.vertices || want.segments || want.features, tube) {
         let origin = sight.origin;
         let inv = sight.dir.recip();
@@ -331,7 +341,14 @@ fn feet_accelerated(
                 }
             },
         );
+        for &(slot, lo, hi) in &reach {
+            let visible = snapshot.slot(slot).is_some_and(|o| object_visible(o, desc));
+            if visible && ray_box_entry(origin, inv, t_end, lo - h, hi + h).is_finite() {
+                slots.push(slot);
+            }
+        }
         slots.sort_unstable();
+        slots.dedup();
         for slot in slots {
             let instance = snapshot.slot(slot).expect("gathered slots are live");
             let tests = ObjectTests {
