@@ -355,3 +355,184 @@ mod tests {
         }
     }
 }
+
+#[cfg(test)]
+mod shape_tests {
+    use glam::Vec3A;
+    use obvhs::{
+        aabb::Aabb,
+        bvh2::{Bvh2, node::Bvh2Node},
+        cwbvh::node::CwBvhNode,
+    };
+
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+        fn f(&mut self) -> f32 {
+            (self.next() >> 40) as f32 / (1u64 << 24) as f32
+        }
+    }
+
+    /// A binary tree with one primitive per leaf of any shape (left or right chains, balanced,
+    /// random): `split(n)` picks the left size.
+    fn tree(n: u32, boxes: &[Aabb], split: &mut dyn FnMut(u32) -> u32) -> Bvh2 {
+        let mut nodes = vec![Bvh2Node::new(Aabb::empty(), 0, 0)];
+        // (node, first primitive, count)
+        let mut work = vec![(0usize, 0u32, n)];
+        let mut order = Vec::new();
+        while let Some((i, first, count)) = work.pop() {
+            if count == 1 {
+                nodes[i] = Bvh2Node::new(boxes[first as usize], 1, first);
+                order.push(i);
+                continue;
+            }
+            let l = split(count).clamp(1, count - 1);
+            let c = nodes.len();
+            nodes.push(Bvh2Node::new(Aabb::empty(), 0, 0));
+            nodes.push(Bvh2Node::new(Aabb::empty(), 0, 0));
+            nodes[i] = Bvh2Node::new(Aabb::empty(), 0, c as u32);
+            work.push((c, first, l));
+            work.push((c + 1, first + l, count - l));
+        }
+        // Refit, children before parents (children have larger indices).
+        for i in (0..nodes.len()).rev() {
+            if !nodes[i].is_leaf() {
+                let f = nodes[i].first_index as usize;
+                let b = nodes[f].aabb().union(nodes[f + 1].aabb());
+                nodes[i] = Bvh2Node::new(b, 0, f as u32);
+            }
+        }
+        Bvh2 {
+            nodes,
+            primitive_indices: (0..n).collect(),
+            ..Default::default()
+        }
+    }
+
+    fn decoded(node: &CwBvhNode, c: usize) -> Aabb {
+        let extent = node.compute_extent();
+        let origin: Vec3A = node.p.into();
+        let local = node.local_child_aabb(c);
+        Aabb::new(local.min * extent + origin, local.max * extent + origin)
+    }
+
+    /// Every primitive and node once, leaves of one to `max_leaf` primitives at offsets below
+    /// 24, internal children contiguous in slot order, decoded boxes containing exactly what
+    /// lies under them (and under their parent's decoded box).
+    fn check(bvh2: &Bvh2, boxes: &[Aabb], max_leaf: u32, what: &str) {
+        let n = boxes.len();
+        let (nodes, order) = super::collapse(bvh2, max_leaf);
+        assert_eq!(order.len(), n, "{what}");
+        let mut seen = vec![0u32; n];
+        let mut node_seen = vec![0u32; nodes.len()];
+        let mut stack = vec![(0usize, None::<Aabb>)];
+        while let Some((index, parent)) = stack.pop() {
+            node_seen[index] += 1;
+            let node = &nodes[index];
+            let mut prim_end = 0;
+            let mut internal = 0;
+            for c in 0..8 {
+                if node.is_child_empty(c) {
+                    continue;
+                }
+                let d = decoded(node, c);
+                if node.is_leaf(c) {
+                    let meta = node.child_meta[c];
+                    assert!((meta & 31) < 24, "{what}: offset {meta:#b}");
+                    let (start, count) = node.child_primitives(c);
+                    assert!((1..=max_leaf).contains(&count), "{what}: count {count}");
+                    assert!(start >= node.primitive_base_idx);
+                    prim_end = prim_end.max(start + count - node.primitive_base_idx);
+                    for &p in &order[start as usize..(start + count) as usize] {
+                        seen[p as usize] += 1;
+                        let b = boxes[p as usize];
+                        assert!(
+                            d.min.cmple(b.min).all() && b.max.cmple(d.max).all(),
+                            "{what}: prim {p} {b:?} outside decoded {d:?}"
+                        );
+                        if let Some(a) = parent {
+                            assert!(
+                                a.min.cmple(b.min).all() && b.max.cmple(a.max).all(),
+                                "{what}: prim {p} {b:?} outside parent-decoded {a:?}"
+                            );
+                        }
+                    }
+                } else {
+                    let ci = node.child_node_index(c) as usize;
+                    assert_eq!(ci, node.child_base_idx as usize + internal, "{what}");
+                    internal += 1;
+                    assert!(ci > index && ci < nodes.len(), "{what}");
+                    // Every primitive under the child must lie in `d`, checked at its level.
+                    stack.push((ci, Some(d)));
+                }
+            }
+            assert!(prim_end <= 24, "{what}");
+        }
+        assert!(seen.iter().all(|&k| k == 1), "{what}: {seen:?}");
+        assert!(
+            node_seen.iter().all(|&k| k == 1),
+            "{what}: unreachable or shared nodes"
+        );
+    }
+
+    fn random_boxes(n: usize, rng: &mut Rng, scale: f32, offset: f32) -> Vec<Aabb> {
+        (0..n)
+            .map(|_| {
+                let c = Vec3A::new(rng.f(), rng.f(), rng.f()) * scale + Vec3A::splat(offset);
+                let s = Vec3A::new(rng.f(), rng.f(), rng.f()) * scale * 0.01;
+                Aabb::new(c, c + s)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn every_tree_shape_collapses_into_valid_nodes() {
+        let mut rng = Rng(0x1234_5678_9abc_def1);
+        for round in 0..400 {
+            let n = 1 + (rng.next() % 300) as usize;
+            let kind = round % 5;
+            let boxes = match kind {
+                0 => vec![Aabb::new(Vec3A::ONE, Vec3A::ONE); n],
+                1 => random_boxes(n, &mut rng, 1e6, 1e14),
+                2 => random_boxes(n, &mut rng, 1e-3, -7.0),
+                _ => random_boxes(n, &mut rng, 10.0, 0.0),
+            };
+            let mut r2 = Rng(rng.next() | 1);
+            let shape = round % 4;
+            let mut split = |c: u32| match shape {
+                0 => 1,     // left chain
+                1 => c - 1, // right chain
+                2 => c / 2, // balanced
+                _ => 1 + (r2.next() % c as u64) as u32,
+            };
+            let bvh2 = tree(n as u32, &boxes, &mut split);
+            for max_leaf in 1..=3 {
+                check(
+                    &bvh2,
+                    &boxes,
+                    max_leaf,
+                    &format!("round {round} n {n} kind {kind} shape {shape} max_leaf {max_leaf}"),
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn identical_boxes_build_trees_with_every_primitive_once() {
+        use crate::bvh::WideTree;
+        use obvhs::BvhBuildParams;
+        for n in [1usize, 2, 7, 8, 9, 25, 1000, 5000] {
+            let boxes = vec![Aabb::new(Vec3A::splat(3.0), Vec3A::splat(3.0)); n];
+            let (tree, order) = WideTree::build(&boxes, BvhBuildParams::fast_build());
+            let mut sorted = order.clone();
+            sorted.sort();
+            assert_eq!(sorted, (0..n as u32).collect::<Vec<_>>());
+            let _ = tree;
+        }
+    }
+}
