@@ -6,8 +6,9 @@
 //! are split while that pays. This is the greedy collapse of CPU ray tracers plus the packing
 //! that keeps the bottom of the tree from filling with nodes of two or three children. The
 //! cost-optimal collapse of the compressed-wide-BVH paper (obvhs's `bvh2_to_cwbvh`) keeps a
-//! table of seven decisions per binary node (112 MB for a million triangles) and took a
-//! sixth of a mesh build's instructions; this one needs two numbers per binary node.
+//! table of seven decisions per binary node (112 MB for a million triangles); a mesh build
+//! with it took a fifth more instructions (4.2G against 3.5G for a million triangles). This
+//! one needs two numbers per binary node.
 //!
 //! The nodes use obvhs's [`CwBvhNode`] layout and quantization: the node's box corner `p`, a
 //! power-of-two step `e` per axis with `255 · e` at least the box extent, and child planes
