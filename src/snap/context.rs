@@ -144,11 +144,18 @@ pub struct SnapContext {
     feature_revision: u64,
     /// Objects whose features reach outside their boxes, for the snapshot it was made for.
     feature_reach: FeatureReach,
+    /// Per mesh (and fit tolerance), the box of its features beyond the mesh's own box.
+    overhangs: HashMap<(usize, MeshId, u64), OverhangEntry>,
 }
 
+/// A mesh (held weakly, so its address is not reused while the entry lives) and the box of its
+/// features beyond its own box.
+type OverhangEntry = (Weak<Mesh>, Option<(DVec3, DVec3)>);
+
 /// The objects of a snapshot whose snap features reach outside the object's own box (see
-/// [`MeshFeatures::overhang`]), each with the world box of its features: searches that find
-/// objects near the cursor through the object tree add those whose feature box is near.
+/// [`super::features::circle_overhang`]), each with the world box of those features: searches
+/// that find objects near the cursor through the object tree add those whose feature box is
+/// near.
 #[derive(Debug, Default)]
 pub(crate) struct FeatureReach {
     /// (scene, commit, feature revision, fit tolerance bits) it was made for.
@@ -193,6 +200,7 @@ impl SnapContext {
             kept: super::kept::KeptGather::default(),
             feature_revision: 0,
             feature_reach: FeatureReach::default(),
+            overhangs: HashMap::new(),
         }
     }
 
@@ -222,14 +230,15 @@ impl SnapContext {
             self.exact_circles.insert(mesh, circles.to_vec());
         }
         self.cache.retain(|k, _| k.1 != mesh);
+        self.overhangs.retain(|k, _| k.1 != mesh);
         self.last = None;
         self.feature_revision += 1;
         Ok(())
     }
 
     /// The objects of `snapshot` whose features reach outside their boxes, with the world
-    /// boxes of those features. Made once per commit (and circle data or fit tolerance): that
-    /// builds the features of every mesh in the scene, once per mesh for this context.
+    /// boxes of those features. Made once per commit (and circle data or fit tolerance); the
+    /// circle fits of each mesh's edges run once per mesh for this context.
     pub(crate) fn feature_reach(&mut self, snapshot: &Snapshot) -> &[(u32, DVec3, DVec3)] {
         let key = (
             snapshot.scene_serial(),
@@ -241,7 +250,7 @@ impl SnapContext {
             let mut boxes = std::mem::take(&mut self.feature_reach.boxes);
             boxes.clear();
             for (slot, instance) in snapshot.slots() {
-                if let Some((lo, hi)) = self.features(instance).overhang {
+                if let Some((lo, hi)) = self.overhang(instance) {
                     let (lo, hi) = crate::scene::box_to_world(&instance.to_world, lo, hi);
                     boxes.push((slot, lo, hi));
                 }
@@ -252,6 +261,34 @@ impl SnapContext {
             };
         }
         &self.feature_reach.boxes
+    }
+
+    /// [`super::features::circle_overhang`] of the instance's mesh, cached.
+    fn overhang(&mut self, instance: &ObjectInstance) -> Option<(DVec3, DVec3)> {
+        let tolerance = self.circle_fit_tolerance;
+        let key = (
+            Arc::as_ptr(&instance.mesh) as usize,
+            instance.mesh_id,
+            tolerance.to_bits(),
+        );
+        // A weak reference keeps its allocation from being reused, so an entry whose pointer
+        // is the live mesh's is that mesh's.
+        if let Some((mesh, overhang)) = self.overhangs.get(&key) {
+            if Weak::as_ptr(mesh) == Arc::as_ptr(&instance.mesh) {
+                return *overhang;
+            }
+        }
+        if self.overhangs.len() >= 256 {
+            self.overhangs.retain(|_, e| e.0.strong_count() > 0);
+        }
+        let exact = self
+            .exact_circles
+            .get(&instance.mesh_id)
+            .map_or(&[][..], |v| v.as_slice());
+        let overhang = super::features::circle_overhang(&instance.mesh, exact, tolerance);
+        self.overhangs
+            .insert(key, (Arc::downgrade(&instance.mesh), overhang));
+        overhang
     }
 
     pub(crate) fn feature_revision(&self) -> u64 {

@@ -114,10 +114,6 @@ pub(crate) struct MeshFeatures {
     /// Every node's box contains its children's: a walk with a bound that grows with the box
     /// then reaches exactly the leaves whose own bound passes.
     pub nested: bool,
-    /// The box (storage coordinates) of all features when some lie outside the mesh's own box:
-    /// the centre of an arc, the far side of a circle given for an edge. Searches that find
-    /// objects by their boxes must also look at this one.
-    pub overhang: Option<(DVec3, DVec3)>,
 }
 
 fn storage(mesh: &Mesh, i: u32) -> DVec3 {
@@ -216,16 +212,7 @@ impl MeshFeatures {
             .map(|f| {
                 let (lo, hi) = match f.kind {
                     FeatureKind::Circle { edge } => match edges[edge as usize] {
-                        EdgeShape::Circle(c) => {
-                            let n = c.normal;
-                            let ext = DVec3::new(
-                                (1.0 - n.x * n.x).max(0.0).sqrt(),
-                                (1.0 - n.y * n.y).max(0.0).sqrt(),
-                                (1.0 - n.z * n.z).max(0.0).sqrt(),
-                            ) * c.radius
-                                * (1.0 + 1e-9);
-                            (c.centre - ext, c.centre + ext)
-                        }
+                        EdgeShape::Circle(c) => circle_box(&c),
                         _ => (f.point, f.point),
                     },
                     _ => (f.point, f.point),
@@ -233,7 +220,6 @@ impl MeshFeatures {
                 outward_f32_box(lo, hi)
             })
             .collect();
-        let overhang = overhang(mesh, &boxes);
         let (tree, features) = if boxes.is_empty() {
             (Tree::default(), features)
         } else {
@@ -256,21 +242,49 @@ impl MeshFeatures {
             features,
             tree,
             nested,
-            overhang,
         }
     }
 }
 
-/// The union of the feature boxes, when it is not inside the mesh's box.
-fn overhang(mesh: &Mesh, boxes: &[Aabb]) -> Option<(DVec3, DVec3)> {
+/// A box (storage coordinates) around a whole circle: the extent of a circle feature, which
+/// holds its centre, its arc midpoint and its angle points.
+fn circle_box(c: &CircleFit) -> (DVec3, DVec3) {
+    let n = c.normal;
+    let ext = DVec3::new(
+        (1.0 - n.x * n.x).max(0.0).sqrt(),
+        (1.0 - n.y * n.y).max(0.0).sqrt(),
+        (1.0 - n.z * n.z).max(0.0).sqrt(),
+    ) * c.radius
+        * (1.0 + 1e-9);
+    (c.centre - ext, c.centre + ext)
+}
+
+/// The box (storage coordinates) of the mesh's snap features when some reach outside the
+/// mesh's own box, else `None`. Only circles can: the centre of an arc, the far side of a
+/// circle given for an edge. Every other feature (midpoints of edges and segments, face
+/// centroids) lies on or between the mesh's points. The edges' shapes are found as
+/// [`MeshFeatures::build`] finds them, without building the rest.
+pub(crate) fn circle_overhang(
+    mesh: &Mesh,
+    exact: &[EdgeCircle],
+    fit_tolerance: f64,
+) -> Option<(DVec3, DVec3)> {
+    let topology = &mesh.topology;
     let mut union = Aabb::empty();
-    for b in boxes {
-        union = union.union(b);
+    for e in 0..topology.edge_count() {
+        let given = exact.iter().find(|c| c.edge as usize == e);
+        if let EdgeShape::Circle(c) = edge_shape(mesh, topology.edge(e), given, fit_tolerance) {
+            let (lo, hi) = circle_box(&c);
+            union = union.union(&outward_f32_box(lo, hi));
+        }
+    }
+    if union.min.cmpgt(union.max).any() {
+        return None;
     }
     let (lo, hi) = (union.min.as_dvec3(), union.max.as_dvec3());
     let (mesh_lo, mesh_hi) = (mesh.bounds.min.as_dvec3(), mesh.bounds.max.as_dvec3());
-    let inside = mesh_lo.cmple(lo).all() && hi.cmple(mesh_hi).all();
-    (!boxes.is_empty() && (mesh.bounds.is_empty() || !inside)).then_some((lo, hi))
+    let inside = !mesh.bounds.is_empty() && mesh_lo.cmple(lo).all() && hi.cmple(mesh_hi).all();
+    (!inside).then_some((lo, hi))
 }
 
 /// Whether every inner node's box contains both children's boxes.
