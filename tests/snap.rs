@@ -581,26 +581,25 @@ fn arc_centre_on_a_coarse_tessellation() {
     assert!(snap_at(&snapshot, &desc, p270, &mut ctx).is_none());
 }
 
-#[test]
-fn arc_centre_outside_the_arcs_box() {
-    // A lone 90° arc from 30° to 120° (radius 2 about the origin): its box spans y ∈ [1, 2],
-    // so the centre lies outside it, and outside the object's box.
+/// A lone 90° arc from 30° to 120°, radius 2 about (5, 0, z), as a polyline object: its box
+/// spans y ∈ [1, 2], so the centre lies outside it, and outside the object's box.
+fn lone_arc(z: f64) -> Arc<Snapshot> {
     let points: Vec<DVec3> = (0..=6)
         .map(|k| {
             let a = (30.0 + 15.0 * k as f64).to_radians();
-            DVec3::new(2.0 * a.cos(), 2.0 * a.sin(), 0.0)
+            DVec3::new(2.0 * a.cos(), 2.0 * a.sin(), z)
         })
         .collect();
     let mut scene = Scene::new();
     let mesh = add_mesh(&mut scene, &points, &[], Some(&[(0..=6).collect()]));
-    scene
-        .add_object(
-            mesh,
-            DAffine3::from_translation(DVec3::new(5.0, 0.0, 0.0)),
-            0,
-        )
-        .unwrap();
-    let snapshot = scene.commit();
+    let place = DAffine3::from_translation(DVec3::new(5.0, 0.0, 0.0));
+    scene.add_object(mesh, place, 0).unwrap();
+    scene.commit()
+}
+
+#[test]
+fn arc_centre_outside_the_arcs_box() {
+    let snapshot = lone_arc(0.0);
     let centre = DVec3::new(5.0, 0.0, 0.0);
     let desc = world_desc(modes(&[SnapMode::Center]), 0.1);
     let near = centre + DVec3::new(0.03, 0.02, 0.0);
@@ -625,25 +624,9 @@ fn arc_centre_outside_the_arcs_box() {
 
 #[test]
 fn ray_snap_reaches_an_arc_centre_outside_the_arcs_box() {
-    // The arc of `arc_centre_outside_the_arcs_box` lifted to z = 1 (so that no working-plane
-    // crossing lands on the centre), seen along a ray through its centre, which misses the
-    // arc's box by about 1.
-    let points: Vec<DVec3> = (0..=6)
-        .map(|k| {
-            let a = (30.0 + 15.0 * k as f64).to_radians();
-            DVec3::new(2.0 * a.cos(), 2.0 * a.sin(), 1.0)
-        })
-        .collect();
-    let mut scene = Scene::new();
-    let mesh = add_mesh(&mut scene, &points, &[], Some(&[(0..=6).collect()]));
-    scene
-        .add_object(
-            mesh,
-            DAffine3::from_translation(DVec3::new(5.0, 0.0, 0.0)),
-            0,
-        )
-        .unwrap();
-    let snapshot = scene.commit();
+    // The lone arc lifted to z = 1 (so that no working-plane crossing lands on the centre),
+    // seen along a ray through its centre, which misses the arc's box by about 1.
+    let snapshot = lone_arc(1.0);
     let centre = DVec3::new(5.0, 0.0, 1.0);
     let desc = world_desc(modes(&[SnapMode::Center]), 0.1);
     let ray = Ray::new(DVec3::new(5.0, 0.0, 10.0), DVec3::new(0.0, 0.0, -1.0));

@@ -266,14 +266,15 @@ pub(crate) struct Candidate {
     pub primitive: u32,
 }
 
-/// Builds a hit skeleton for ranking; geometry fields are filled in by the caller.
-fn skeleton(
+/// A hit on `instance` for ranking, at world `point`; the normal is filled in at the end.
+fn hit_at(
     instance: &ObjectInstance,
     kind: EntityKind,
     element: u32,
     triangle: u32,
     distance: f64,
     edge_parameter: f64,
+    point: DVec3,
 ) -> Hit {
     Hit {
         kind,
@@ -282,7 +283,7 @@ fn skeleton(
         mesh: instance.mesh_id,
         element,
         triangle,
-        point: DVec3::ZERO,
+        point,
         normal: DVec3::ZERO,
         distance,
         edge_parameter,
@@ -562,16 +563,15 @@ impl ObjectFrame<'_> {
         if distance * distance > key || (in_region && !frame.contains_point(q, distance)) {
             return None;
         }
-        let mut hit = skeleton(
+        Some(hit_at(
             self.instance,
             EntityKind::Vertex,
             v,
             NO_INDEX,
             distance,
             -1.0,
-        );
-        hit.point = frame.to_world(q);
-        Some(hit)
+            frame.to_world(q),
+        ))
     }
 
     /// [`ObjectFrame::primitive`] for slot `i` of the edge tree.
@@ -590,16 +590,15 @@ impl ObjectFrame<'_> {
         if distance * distance > key || (in_region && !frame.meets_segment(a, b, distance)) {
             return None;
         }
-        let mut hit = skeleton(
+        Some(hit_at(
             self.instance,
             EntityKind::Edge,
             s.edge,
             NO_INDEX,
             distance,
             s.segment as f64 + t,
-        );
-        hit.point = frame.to_world(q);
-        Some(hit)
+            frame.to_world(q),
+        ))
     }
 
     /// [`ObjectFrame::primitive`] for slot `i` of the face tree.
@@ -621,16 +620,15 @@ impl ObjectFrame<'_> {
         }
         let triangle = mesh.trees.face_triangles[i];
         let face = mesh.topology.triangle_faces[triangle as usize];
-        let mut hit = skeleton(
+        Some(hit_at(
             self.instance,
             EntityKind::Face,
             face,
             triangle,
             distance,
             -1.0,
-        );
-        hit.point = frame.to_world(q);
-        Some(hit)
+            frame.to_world(q),
+        ))
     }
 }
 
@@ -1000,15 +998,15 @@ pub(crate) fn interior_hit(
     let (distance, i, q) = best?;
     let triangle = trees.face_triangles[i];
     let face = instance.mesh.topology.triangle_faces[triangle as usize];
-    let mut hit = skeleton(
+    let mut hit = hit_at(
         instance,
         EntityKind::Interior,
         face,
         triangle,
         distance,
         -1.0,
+        frame.to_world(q),
     );
-    hit.point = frame.to_world(q);
     hit.normal = object.world_normal(i);
     Some(hit)
 }

@@ -229,14 +229,15 @@ pub(super) fn objects_meeting(
 }
 
 /// Slots of the needed objects whose world boxes come within `r` of `centre`, found through
-/// the object tree, and of those in `reach` (objects with their feature boxes, see
-/// [`SnapContext::feature_reach`]) whose feature box does; sorted, without repeats.
+/// the object tree, and, when the snap needs features, of those whose features reach outside
+/// their boxes ([`SnapContext::feature_reach`]) with a feature box that does; sorted, without
+/// repeats.
 pub(super) fn ball_objects(
     snapshot: &Snapshot,
     setup: &Setup,
+    ctx: &mut SnapContext,
     centre: DVec3,
     r: f64,
-    reach: &[(u32, DVec3, DVec3)],
     counters: &mut TraversalCounters,
     slots: &mut Vec<u32>,
 ) {
@@ -274,6 +275,11 @@ pub(super) fn ball_objects(
             }
         },
     );
+    let reach = if setup.need_features {
+        ctx.feature_reach(snapshot)
+    } else {
+        &[]
+    };
     for &(slot, lo, hi) in reach {
         let needed = snapshot.slot(slot).is_some_and(|o| object_needed(o, setup));
         if needed && geom::distance_squared_point_aabb(centre, lo, hi) <= prune(r) {
@@ -311,17 +317,12 @@ pub(crate) fn gather(
         v.clear();
     }
     if setup.need_region && !skip_ball {
-        let reach = if setup.need_features {
-            ctx.feature_reach(snapshot)
-        } else {
-            &[]
-        };
         ball_objects(
             snapshot,
             setup,
+            ctx,
             setup.position,
             r,
-            reach,
             counters,
             &mut slots,
         );

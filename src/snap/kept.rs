@@ -340,20 +340,7 @@ fn build_ball(
     let mut slots = std::mem::take(&mut spare.slots);
     let mut walk = std::mem::take(&mut spare.walk);
     slots.clear();
-    let feature_reach = if setup.need_features {
-        ctx.feature_reach(snapshot)
-    } else {
-        &[]
-    };
-    ball_objects(
-        snapshot,
-        setup,
-        centre,
-        reach,
-        feature_reach,
-        counters,
-        &mut slots,
-    );
+    ball_objects(snapshot, setup, ctx, centre, reach, counters, &mut slots);
     slots.sort_unstable();
     for &slot in &slots {
         let instance = snapshot.slot(slot).expect("gathered slots are live");
