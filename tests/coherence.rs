@@ -11,6 +11,18 @@ use pickcube::{
 };
 use proptest::prelude::{ProptestConfig, any, proptest};
 
+/// A cursor with the coherence cache off: fresh picks, the reference for cached ones.
+fn uncached(request: PickRequest) -> Cursor {
+    Cursor::with_options(
+        request,
+        CursorOptions {
+            coherence: false,
+            ..CursorOptions::default()
+        },
+    )
+    .unwrap()
+}
+
 fn walk(seed: u64, offset: DVec3) {
     let mut rng = Rng::new(seed);
     let mut scene = random_scene(&mut rng, offset);
@@ -145,14 +157,7 @@ fn a_slow_sweep_hits_the_cache_and_walks_the_trees_less() {
         ..PickRequest::default()
     };
     let mut cached = Cursor::new(request).unwrap();
-    let mut fresh = Cursor::with_options(
-        request,
-        CursorOptions {
-            coherence: false,
-            ..CursorOptions::default()
-        },
-    )
-    .unwrap();
+    let mut fresh = uncached(request);
     for step in 0..400 {
         let t = step as f64 / 400.0;
         let (x, y) = (0.2 + 0.6 * t, 0.3 + 0.1 * (t * 9.0).sin());
@@ -227,14 +232,7 @@ fn hovering_outside_every_object_box_stops_at_the_root() {
         ..PickRequest::default()
     };
     let mut cursor = Cursor::new(request).unwrap();
-    let mut fresh = Cursor::with_options(
-        request,
-        CursorOptions {
-            coherence: false,
-            ..CursorOptions::default()
-        },
-    )
-    .unwrap();
+    let mut fresh = uncached(request);
     for step in 0..200 {
         // Above the box (half a unit clear of its top face), then back down onto the face.
         if step == 190 {

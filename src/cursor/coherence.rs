@@ -135,6 +135,10 @@ fn work(scratch: &QueryScratch) -> f64 {
 /// objects twice, setting up their frames), in the units of [`work`].
 const MEASURE_OVERHEAD: f64 = 40.0;
 
+/// The stamp of an inside set computed outside the face zone's empty ball: no zone stamp
+/// reaches it, so the set is never reused.
+const INSIDE_UNKEPT: u64 = u64::MAX;
+
 /// A step longer than this many recent steps is a jump (a teleport, a new hand position).
 const JUMP_STEPS: f64 = 8.0;
 
@@ -583,21 +587,20 @@ impl Coherence {
                 });
             let stamp = self.face_zone_stamp;
             let cached = matches!(&self.inside, Some((s, _)) if face_zone_holds && *s == stamp);
-            let uncached;
-            let slots: &[u32] = if cached {
-                &self.inside.as_ref().expect("checked above").1
-            } else {
+            if !cached {
                 candidate_objects(snapshot, request, &frame, scratch);
                 let found = inside_objects(snapshot, &frame, scratch);
-                if face_zone_holds {
-                    self.inside = Some((stamp, found));
-                    &self.inside.as_ref().expect("just stored").1
-                } else {
-                    self.inside = None;
-                    uncached = found;
-                    &uncached
-                }
-            };
+                // Kept only where it stays valid; elsewhere it serves this pick alone.
+                self.inside = Some((
+                    if face_zone_holds {
+                        stamp
+                    } else {
+                        INSIDE_UNKEPT
+                    },
+                    found,
+                ));
+            }
+            let slots = &self.inside.as_ref().expect("set above").1;
             return Ok(slots
                 .iter()
                 .filter_map(|&slot| interior_hit(snapshot, &frame, slot, &mut scratch.counters))

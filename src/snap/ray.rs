@@ -298,17 +298,24 @@ fn feet_accelerated(
     let want = wants(desc);
     // Objects whose features reach outside their boxes are near the sight through those too.
     let reach = if want.features {
-        ctx.feature_reach(snapshot).to_vec()
+        ctx.feature_reach(snapshot)
     } else {
-        Vec::new()
+        &[]
     };
-    let tube = depth_bound(snapshot, sight, &reach)
+    let tube = depth_bound(snapshot, sight, reach)
         .and_then(|t_end| Some((t_end, tube_radius(sight, t_end)?)));
     if let (true, Some((t_end, h))) = (want.vertices || want.segments || want.features, tube) {
         let origin = sight.origin;
         let inv = sight.dir.recip();
         let tree = &snapshot.tree;
-        let mut slots = Vec::new();
+        let mut slots: Vec<u32> = reach
+            .iter()
+            .filter(|&&(slot, lo, hi)| {
+                snapshot.slot(slot).is_some_and(|o| object_visible(o, desc))
+                    && ray_box_entry(origin, inv, t_end, lo - h, hi + h).is_finite()
+            })
+            .map(|&(slot, ..)| slot)
+            .collect();
         let mut unbounded = f64::INFINITY;
         traverse(
             &tree.tree,
@@ -341,12 +348,6 @@ fn feet_accelerated(
                 }
             },
         );
-        for &(slot, lo, hi) in &reach {
-            let visible = snapshot.slot(slot).is_some_and(|o| object_visible(o, desc));
-            if visible && ray_box_entry(origin, inv, t_end, lo - h, hi + h).is_finite() {
-                slots.push(slot);
-            }
-        }
         slots.sort_unstable();
         slots.dedup();
         for slot in slots {

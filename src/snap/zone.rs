@@ -20,7 +20,6 @@ use super::candidates::Setup;
 use super::context::SnapContext;
 use super::features::FeatureKind;
 use crate::bvh::{TraversalCounters, traverse};
-use crate::geom;
 use crate::query::{EntityKind, ObjectFrame, PickRequest, QueryFrame, QueryScratch, RegionShape};
 use crate::scene::Snapshot;
 
@@ -315,42 +314,10 @@ fn feature_clearance(
     let p = setup.position;
     let request = ball_request(setup, cap);
     let frame = QueryFrame::new(&request, p);
-    let tree = &snapshot.tree;
+    // The objects near enough, with those whose features reach outside their boxes (arc
+    // centres), as the gather finds them (features are needed here).
     let mut slots = Vec::new();
-    let mut key = cap * cap * (1.0 + 1e-9);
-    traverse(
-        &tree.tree,
-        &mut key,
-        counters,
-        |lo, hi| geom::distance_squared_point_aabb(p, lo, hi),
-        |first, count, key| {
-            for i in first..first + count {
-                let slot = tree.slots[i];
-                if let Some(instance) = snapshot.slot(slot) {
-                    if instance.mask & setup.desc.object_mask != 0
-                        && geom::distance_squared_point_aabb(
-                            p,
-                            instance.world_min,
-                            instance.world_max,
-                        ) <= *key
-                    {
-                        slots.push(slot);
-                    }
-                }
-            }
-        },
-    );
-    // Objects whose features reach outside their boxes (arc centres) are near through those.
-    for &(slot, lo, hi) in ctx.feature_reach(snapshot) {
-        let needed = snapshot
-            .slot(slot)
-            .is_some_and(|o| o.mask & setup.desc.object_mask != 0);
-        if needed && geom::distance_squared_point_aabb(p, lo, hi) <= cap * cap * (1.0 + 1e-9) {
-            slots.push(slot);
-        }
-    }
-    slots.sort_unstable();
-    slots.dedup();
+    super::gather::ball_objects(snapshot, setup, ctx, p, cap, counters, &mut slots);
     let mut nearest = cap;
     for slot in slots {
         let instance = snapshot.slot(slot).expect("gathered slots are live");
