@@ -183,6 +183,45 @@ fn a_slow_sweep_hits_the_cache_and_walks_the_trees_less() {
     assert_eq!(f.cache_hits, 0);
 }
 
+/// Among dense corners (far more of them within reach of the pick region than a zone lists),
+/// a zone still answers while its best listed corner is nearer than everything unlisted.
+#[test]
+fn dense_corners_are_answered_from_the_zone_while_the_answer_is_certain() {
+    let b = box_mesh(DVec3::ZERO, DVec3::splat(0.05));
+    let mut scene = Scene::new();
+    let mesh = scene.add_mesh(&b.desc()).unwrap();
+    for j in 0..12 {
+        for i in 0..12 {
+            let at = DVec3::new(0.1 * i as f64, 0.1 * j as f64, 0.0);
+            scene
+                .add_object(mesh, DAffine3::from_translation(at), 0)
+                .unwrap();
+        }
+    }
+    let snapshot = scene.commit();
+    // The cube's circumradius (0.26) reaches about 80 top corners.
+    let request = PickRequest {
+        pick_distance: 0.15,
+        ..PickRequest::default()
+    };
+    let mut cached = Cursor::new(request).unwrap();
+    let mut fresh = uncached(request);
+    for step in 0..300 {
+        let t = step as f64 * 0.0025;
+        let p = DVec3::new(0.3 + t, 0.45 + 0.2 * (3.0 * t).sin(), 0.08);
+        let hit = cached.pick(&snapshot, p).unwrap();
+        assert_eq!(hit, fresh.pick(&snapshot, p).unwrap(), "step {step}");
+        assert_eq!(hit.map(|h| h.kind), Some(EntityKind::Vertex), "step {step}");
+    }
+    let stats = cached.stats();
+    assert!(stats.cache_hits > 100, "{stats:?}");
+    assert!(
+        stats.exact_computations < fresh.stats().exact_computations,
+        "cached {stats:?} vs fresh {:?}",
+        fresh.stats()
+    );
+}
+
 /// Hovering in empty space between objects (inside the box around all of them, so the
 /// object tree does not end the search at its root): after the first pick every search is
 /// skipped.

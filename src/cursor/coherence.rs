@@ -7,17 +7,22 @@
 //! * **Neutral zones.** After a search of a kind at `c`, the cursor also finds the `K`
 //!   primitives of that kind nearest to `c` (`K` = [`ZONE_PRIMITIVES`]) with their exact
 //!   distances `d_i`, and the distance `D` beyond which every other primitive lies (that of
-//!   the `(K + 1)`-th, or the search cap). While the cursor at `p` stays within `D − r` of `c`
-//!   (`r` = the region's circumradius: `h√3` for a cube, `h` for a sphere), an unlisted
-//!   primitive is farther than `r` from `p` and cannot meet the region; a listed one can only
-//!   if `d_i − |p − c| ≤ r`, and can only beat the best so far if `d_i − |p − c|` is below its
-//!   distance (distances are 1-Lipschitz). So the kind is answered from its list: no tree
-//!   search, and exact computations only for the few listed primitives that could matter. An
+//!   the `(K + 1)`-th, or the search cap). At a cursor position `p`, every unlisted primitive
+//!   is farther than `D − |p − c|` from `p` (distances are 1-Lipschitz). When that exceeds `r`
+//!   (the region's circumradius: `h√3` for a cube, `h` for a sphere), no unlisted primitive
+//!   meets the region; when it exceeds the distance of the best listed one that does, no
+//!   unlisted one can beat it. Either way the kind is answered from its list: no tree search,
+//!   and exact computations only for the listed primitives that could matter (one can meet the
+//!   region only if `d_i − |p − c| ≤ r`, and beat the best so far only if `d_i − |p − c|` is
+//!   below its distance). The second rule keeps a zone useful among features denser than `K`
+//!   per region, where the nearest one wins long before the list covers the whole region. An
 //!   empty list is the paper's neutral zone proper: a cursor hovering in empty space, or over
 //!   faces far from any edge or vertex, skips those kinds at no cost.
 //! * **A warm start** for kinds that still need a tree search: the previous winner is
 //!   evaluated exactly at the new position first; if it still meets the region, its distance
-//!   bounds the search from the root down.
+//!   bounds the search from the root down. After a jump (a step far longer than the recent
+//!   ones) the search goes without it, and without zone bookkeeping: the old winner is almost
+//!   never near, and the pick costs what a fresh one does.
 //!
 //! Both are exact: a listed primitive is evaluated with the same function as in a fresh
 //! search, an unlisted one provably cannot meet the region, and a warm start is a genuine
@@ -65,9 +70,11 @@ struct NearbyObject {
 }
 
 /// Around `centre`, the primitives of one kind are `near` (nearest first, with their exact
-/// distances from `centre`) and nothing else within `clearance`.
-#[derive(Clone, Debug)]
+/// distances from `centre`) and nothing else within `clearance`, while the zone is `live`.
+/// A dropped zone keeps its lists' storage for the next measurement.
+#[derive(Clone, Debug, Default)]
 struct NeutralZone {
+    live: bool,
     centre: DVec3,
     clearance: f64,
     near: Vec<NearPrimitive>,
@@ -93,7 +100,7 @@ pub(crate) struct Coherence {
     /// The scene the state below belongs to: a cursor may pick several scenes in turn.
     scene: Option<u64>,
     request: Option<PickRequest>,
-    zones: [Option<NeutralZone>; 3],
+    zones: [NeutralZone; 3],
     /// Work (see [`work`]) each zone has saved since it was measured: per answered pick, the
     /// recent cost of a tree search of its kind less the cost of the answer.
     zone_saved: [f64; 3],
@@ -108,9 +115,6 @@ pub(crate) struct Coherence {
     ball_objects: Vec<(f64, u32)>,
     /// The object set of a zone's ball, found again when a zone is checked after a commit.
     ball_check: Vec<NearbyObject>,
-    /// Lists and object sets of dropped zones, reused so that measuring does not allocate.
-    spare: Vec<Vec<NearPrimitive>>,
-    spare_objects: Vec<Vec<NearbyObject>>,
     /// Bumped whenever the face zone changes; the inside set below is valid for one stamp.
     face_zone_stamp: u64,
     /// Objects containing the cursor, valid while the cursor stays in the part of the face
@@ -207,6 +211,7 @@ impl Coherence {
     /// The best entity of `kind` meeting the region at `frame`, answered from the kind's
     /// neutral zone: `Some(best)` (`best` may be `None`: nothing of the kind meets the region)
     /// while the zone holds, `None` when it does not and the trees must be searched.
+    #[inline]
     fn zone_answer<'s>(
         &mut self,
         kind: EntityKind,
@@ -217,13 +222,40 @@ impl Coherence {
         scratch: &mut QueryScratch,
     ) -> Option<Option<Candidate>> {
         let index = kind_index(kind);
+        let zone = &self.zones[index];
+        if !zone.live {
+            return None;
+        }
+        let moved = zone.centre.distance(frame.position);
+        // Out of the zone (a jump, a sweep): dropped without the finer tests below.
+        if moved >= zone.clearance {
+            self.drop_zone(index);
+            return None;
+        }
+        self.zone_answer_near(index, moved, snapshot, request, frame, frames, scratch)
+    }
+
+    /// [`Self::zone_answer`] for a cursor within the zone's clearance of its centre.
+    #[allow(clippy::too_many_arguments)]
+    fn zone_answer_near<'s>(
+        &mut self,
+        index: usize,
+        moved: f64,
+        snapshot: &'s Snapshot,
+        request: &PickRequest,
+        frame: &QueryFrame,
+        frames: &mut FrameCache<'s>,
+        scratch: &mut QueryScratch,
+    ) -> Option<Option<Candidate>> {
+        let kind = [EntityKind::Vertex, EntityKind::Edge, EntityKind::Face][index];
         let position = frame.position;
-        let zone = self.zones[index].as_ref()?;
-        let moved = zone.centre.distance(position);
+        let zone = &self.zones[index];
         let slack = zone_slack(zone, position);
         let r = circumradius(request) * (1.0 + 1e-9);
-        let inside = moved + r + slack < zone.clearance;
-        let valid = inside
+        // Every unlisted primitive is farther than this from the cursor (distances are
+        // 1-Lipschitz in the cursor's position).
+        let unlisted = zone.clearance - moved - slack;
+        let valid = unlisted > 0.0
             && (zone.commit == snapshot.commit_number() || {
                 nearby_objects(
                     snapshot,
@@ -241,7 +273,7 @@ impl Coherence {
             return None;
         }
         let before = work(scratch);
-        let zone = self.zones[index].as_mut().expect("checked above");
+        let zone = &mut self.zones[index];
         zone.commit = snapshot.commit_number();
         // A listed primitive is at least `d − moved` from the cursor: it can meet the region
         // only if that is at most r, and beat the best so far only if it is below its distance.
@@ -279,6 +311,15 @@ impl Coherence {
                 offer(&mut best, request.priority, candidate);
             }
         }
+        // No unlisted primitive meets the region once `unlisted` exceeds its circumradius,
+        // and none beats the answer once `unlisted` exceeds the answer's distance; otherwise
+        // the list cannot decide and the trees are searched.
+        let decided =
+            r < unlisted || best.is_some_and(|b| b.hit.distance * (1.0 + 1e-9) < unlisted);
+        if !decided {
+            self.drop_zone(index);
+            return None;
+        }
         let answer_work = work(scratch) - before;
         self.zone_saved[index] += self.search_work[index] - answer_work;
         // The bounds `d − moved` weaken as the cursor moves away from the centre; once an
@@ -293,11 +334,10 @@ impl Coherence {
     /// Forgets a zone; one that saved less work than its measurement cost lengthens the
     /// back-off, one that paid resets it.
     fn drop_zone(&mut self, index: usize) {
-        if let Some(zone) = self.zones[index].take() {
-            let paid = self.zone_saved[index] > zone.cost;
-            self.spare.push(zone.near);
-            self.spare_objects.push(zone.objects);
-            if paid {
+        let zone = &mut self.zones[index];
+        if zone.live {
+            zone.live = false;
+            if self.zone_saved[index] > zone.cost {
                 self.backoff_len[index] = 0;
             } else {
                 self.back_off(index);
@@ -314,20 +354,18 @@ impl Coherence {
     }
 
     /// Measures and stores the neutral zone of `kind` at `position` (after a tree search of
-    /// that kind), unless measuring is backed off. Returns whether it measured (which replaces
-    /// the candidate objects in `scratch`).
+    /// that kind that found `best`, the distance of its answer), unless measuring is backed
+    /// off. Returns whether it measured (which replaces the candidate objects in `scratch`).
     fn measure_zone(
         &mut self,
         kind: EntityKind,
         snapshot: &Snapshot,
         request: &PickRequest,
         position: DVec3,
+        best: Option<f64>,
         scratch: &mut QueryScratch,
     ) -> bool {
         let index = kind_index(kind);
-        if self.jumped {
-            return false;
-        }
         if self.backoff[index] > 0 {
             self.backoff[index] -= 1;
             return false;
@@ -336,7 +374,8 @@ impl Coherence {
         let r = circumradius(request);
         let step = self.step_estimate.unwrap_or(h * 0.25);
         let cap = r + (CAP_STEPS * step).max(CAP_MIN * h);
-        let mut near = self.spare.pop().unwrap_or_default();
+        // The dropped zone's storage, refilled.
+        let mut near = std::mem::take(&mut self.zones[index].near);
         let before = work(scratch);
         let query = NearestQuery {
             position,
@@ -349,9 +388,12 @@ impl Coherence {
         if index == 2 {
             self.face_zone_stamp += 1;
         }
-        // A zone that cannot outlast the cursor's next step is not worth keeping.
-        if clearance > r * 1.01 + step.min(h) {
-            let mut objects = self.spare_objects.pop().unwrap_or_default();
+        // A zone that cannot outlast the cursor's next step is not worth keeping: it must then
+        // still clear the region, or an answer about as far as this one.
+        let step = step.min(h);
+        let needed = best.map_or(r, |d| r.min(d + step));
+        if clearance > needed * 1.01 + step {
+            let mut objects = std::mem::take(&mut self.zones[index].objects);
             nearby_objects(
                 snapshot,
                 request,
@@ -361,18 +403,17 @@ impl Coherence {
                 &mut self.ball_objects,
                 &mut objects,
             );
-            self.zones[index] = Some(NeutralZone {
+            self.zones[index] = NeutralZone {
+                live: true,
                 centre: position,
                 clearance,
                 near,
                 objects,
                 commit: snapshot.commit_number(),
-                cost: 0.0,
-            });
-            let cost = work(scratch) - before + MEASURE_OVERHEAD;
-            self.zones[index].as_mut().expect("just stored").cost = cost;
+                cost: work(scratch) - before + MEASURE_OVERHEAD,
+            };
         } else {
-            self.spare.push(near);
+            self.zones[index].near = near;
             self.back_off(index);
         }
         true
@@ -482,7 +523,13 @@ impl Coherence {
                     answered_any = true;
                     found = answer;
                 } else {
-                    let mut start = self.warm_start(snapshot, &frame, kind, moved, &mut frames);
+                    // After a jump the previous winner is almost never near: a fresh pick's
+                    // search, with no zone bookkeeping either.
+                    let mut start = if self.jumped {
+                        None
+                    } else {
+                        self.warm_start(snapshot, &frame, kind, moved, &mut frames)
+                    };
                     if kind == EntityKind::Face {
                         if let Some(c) = face_candidate(snapshot, &frame, known_face, &mut frames) {
                             offer(&mut start, request.priority, c);
@@ -502,9 +549,12 @@ impl Coherence {
                         &mut frames,
                         start,
                     );
-                    self.note_search(kind, work(scratch) - before);
-                    if self.measure_zone(kind, snapshot, request, position, scratch) {
-                        have_objects = false;
+                    if !self.jumped {
+                        self.note_search(kind, work(scratch) - before);
+                        let best = found.map(|c| c.hit.distance);
+                        if self.measure_zone(kind, snapshot, request, position, best, scratch) {
+                            have_objects = false;
+                        }
                     }
                 }
                 if found.is_some() {
@@ -533,6 +583,7 @@ impl Coherence {
             if m > 0 {
                 if let Some(c) = self
                     .winner
+                    .filter(|_| !self.jumped)
                     .and_then(|w| self.warm_start(snapshot, &frame, w.kind, moved, &mut frames))
                 {
                     offer(&mut found, request.priority, c);
@@ -553,12 +604,15 @@ impl Coherence {
                     &mut frames,
                     found,
                 );
-                let share = (work(scratch) - before) / m as f64;
-                for &kind in &open[..m] {
-                    self.note_search(kind, share);
-                }
-                for &kind in &open[..m] {
-                    self.measure_zone(kind, snapshot, request, position, scratch);
+                if !self.jumped {
+                    let share = (work(scratch) - before) / m as f64;
+                    for &kind in &open[..m] {
+                        self.note_search(kind, share);
+                    }
+                    for &kind in &open[..m] {
+                        let best = found.filter(|c| c.hit.kind == kind).map(|c| c.hit.distance);
+                        self.measure_zone(kind, snapshot, request, position, best, scratch);
+                    }
                 }
             }
         }
@@ -580,11 +634,11 @@ impl Coherence {
             // The set of objects containing the cursor only changes when it crosses a surface.
             // The face zone's ball out to its nearest listed face holds no surface, so every
             // position in it is inside the same objects.
-            let face_zone_holds = request.filter.contains(EntityKind::Face)
-                && self.zones[2].as_ref().is_some_and(|z| {
-                    let empty = z.near.first().map_or(z.clearance, |e| e.distance);
-                    z.centre.distance(position) + zone_slack(z, position) < empty
-                });
+            let face_zone_holds = request.filter.contains(EntityKind::Face) && {
+                let z = &self.zones[2];
+                let empty = z.near.first().map_or(z.clearance, |e| e.distance);
+                z.live && z.centre.distance(position) + zone_slack(z, position) < empty
+            };
             let stamp = self.face_zone_stamp;
             let cached = matches!(&self.inside, Some((s, _)) if face_zone_holds && *s == stamp);
             if !cached {
