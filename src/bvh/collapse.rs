@@ -64,7 +64,7 @@ pub(crate) fn collapse(bvh2: &Bvh2, max_leaf: u32) -> (Vec<CwBvhNode>, Vec<u32>)
             node.child_max_x[slot] = hi.x as u8;
             node.child_max_y[slot] = hi.y as u8;
             node.child_max_z[slot] = hi.z as u8;
-            let count = sizes.count[child as usize];
+            let count = sizes.count(child);
             // The binary tree has one primitive per leaf, so a binary leaf is always within
             // `max_leaf` and every larger child can be opened.
             debug_assert!(count <= max_leaf || !binary[child as usize].is_leaf());
@@ -120,12 +120,12 @@ fn open_children(bvh2: &Bvh2, sizes: &Sizes, max_leaf: u32, index: u32) -> ([u32
     children[0] = node.first_index;
     children[1] = node.first_index + 1;
     let mut n = 2;
-    let needs_node = |c: u32| sizes.count[c as usize] > max_leaf;
+    let needs_node = |c: u32| sizes.count(c) > max_leaf;
     loop {
         let free = 8 - n;
         let absorbable = children[..n]
             .iter()
-            .position(|&c| needs_node(c) && sizes.cover[c as usize] as usize <= free + 1);
+            .position(|&c| needs_node(c) && sizes.cover(c) as usize <= free + 1);
         if let Some(k) = absorbable {
             let mut leaves = [0u32; 8];
             let m = leaf_cover(bvh2, sizes, max_leaf, children[k], &mut leaves);
@@ -148,9 +148,9 @@ fn open_children(bvh2: &Bvh2, sizes: &Sizes, max_leaf: u32, index: u32) -> ([u32
             if !big {
                 let (l, r) = (child.first_index as usize, child.first_index as usize + 1);
                 let (al, ar) = (binary[l].aabb().half_area(), binary[r].aabb().half_area());
-                let (cl, cr) = (sizes.count[l] as f32, sizes.count[r] as f32);
+                let (cl, cr) = (sizes.count(l as u32) as f32, sizes.count(r as u32) as f32);
                 let opened = al * (cl + LEAF_VISIT) + ar * (cr + LEAF_VISIT);
-                if opened >= area * (sizes.count[c as usize] as f32 + LEAF_VISIT) {
+                if opened >= area * (sizes.count(c) as f32 + LEAF_VISIT) {
                     continue;
                 }
             }
@@ -178,7 +178,7 @@ fn leaf_cover(bvh2: &Bvh2, sizes: &Sizes, max_leaf: u32, index: u32, out: &mut [
     while depth > 0 {
         depth -= 1;
         let i = stack[depth];
-        if sizes.count[i as usize] <= max_leaf {
+        if sizes.count(i) <= max_leaf {
             out[m] = i;
             m += 1;
         } else {
@@ -229,45 +229,54 @@ fn leaf_primitives(bvh2: &Bvh2, index: u32, stack: &mut Vec<u32>, order: &mut Ve
     }
 }
 
-/// Per binary node: the primitives under it, and its cover (see [`open_children`]).
+/// Per binary node: the primitives under it, and its cover (see [`open_children`]). The two
+/// numbers of a node sit together, and those of two siblings in one 16-byte block, so the
+/// collapse reads both children's with one cache line.
 struct Sizes {
-    count: Vec<u32>,
-    cover: Vec<u32>,
+    per_node: Vec<[u32; 2]>,
 }
 
-/// The [`Sizes`] of every binary node.
+impl Sizes {
+    #[inline]
+    fn count(&self, node: u32) -> u32 {
+        self.per_node[node as usize][0]
+    }
+
+    #[inline]
+    fn cover(&self, node: u32) -> u32 {
+        self.per_node[node as usize][1]
+    }
+}
+
+/// The [`Sizes`] of every binary node, in one depth-first pass: a node is read when it is
+/// first reached, and its numbers are summed from its children's when they are done.
 fn subtree_sizes(bvh2: &Bvh2, max_leaf: u32) -> Sizes {
     let binary = &bvh2.nodes;
-    // Parents before children (depth-first preorder), then sizes from the children up.
-    let mut preorder = Vec::with_capacity(binary.len());
-    let mut stack = vec![0u32];
-    while let Some(i) = stack.pop() {
-        preorder.push(i);
-        let node = &binary[i as usize];
-        if !node.is_leaf() {
-            stack.push(node.first_index);
-            stack.push(node.first_index + 1);
-        }
-    }
-    let mut count = vec![0u32; binary.len()];
-    let mut cover = vec![0u32; binary.len()];
-    for &i in preorder.iter().rev() {
-        let node = &binary[i as usize];
-        let i = i as usize;
-        if node.is_leaf() {
-            count[i] = node.prim_count;
-            cover[i] = 1;
-        } else {
-            let (l, r) = (node.first_index as usize, node.first_index as usize + 1);
-            count[i] = count[l] + count[r];
-            cover[i] = if count[i] <= max_leaf {
+    let mut per_node = vec![[0u32; 2]; binary.len()];
+    // (node, its first child, whether its children are done); a leaf is finished at once.
+    let mut stack = vec![(0u32, 0u32, false)];
+    while let Some((i, first, children_done)) = stack.pop() {
+        if children_done {
+            let (l, r) = (per_node[first as usize], per_node[first as usize + 1]);
+            let count = l[0] + r[0];
+            let cover = if count <= max_leaf {
                 1
             } else {
-                cover[l].saturating_add(cover[r])
+                l[1].saturating_add(r[1])
             };
+            per_node[i as usize] = [count, cover];
+            continue;
+        }
+        let node = &binary[i as usize];
+        if node.is_leaf() {
+            per_node[i as usize] = [node.prim_count, 1];
+        } else {
+            stack.push((i, node.first_index, true));
+            stack.push((node.first_index + 1, 0, false));
+            stack.push((node.first_index, 0, false));
         }
     }
-    Sizes { count, cover }
+    Sizes { per_node }
 }
 
 #[cfg(test)]
@@ -305,7 +314,7 @@ mod tests {
     fn collapsed_trees_cover_every_primitive_once_inside_their_child_boxes() {
         for n in [1, 2, 3, 4, 5, 9, 24, 100, 2000] {
             let boxes = scatter(n);
-            let (tree, order) = WideTree::build(&boxes, BvhBuildParams::fast_build());
+            let (tree, order) = WideTree::build(boxes.clone(), BvhBuildParams::fast_build());
             assert_eq!(order.len(), n);
             let mut seen = vec![0u32; n];
             // (node, box its parent decoded for it)
@@ -529,7 +538,7 @@ mod shape_tests {
         use obvhs::BvhBuildParams;
         for n in [1usize, 2, 7, 8, 9, 25, 1000, 5000] {
             let boxes = vec![Aabb::new(Vec3A::splat(3.0), Vec3A::splat(3.0)); n];
-            let (tree, order) = WideTree::build(&boxes, BvhBuildParams::fast_build());
+            let (tree, order) = WideTree::build(boxes.clone(), BvhBuildParams::fast_build());
             let mut sorted = order.clone();
             sorted.sort();
             assert_eq!(sorted, (0..n as u32).collect::<Vec<_>>());

@@ -76,7 +76,7 @@ pub(crate) struct WideTree {
 
 impl WideTree {
     /// Builds a tree over `boxes`; returns it and the leaf order (`order[slot] = primitive`).
-    fn build(boxes: &[Aabb], params: BvhBuildParams) -> (WideTree, Vec<u32>) {
+    fn build(mut boxes: Vec<Aabb>, params: BvhBuildParams) -> (WideTree, Vec<u32>) {
         if boxes.is_empty() {
             return (WideTree::default(), Vec::new());
         }
@@ -85,15 +85,16 @@ impl WideTree {
         // padding of 1e-5 of the overall extent keeps the costs meaningful; larger boxes only
         // make culling slightly more conservative, never wrong.
         let mut total = Aabb::empty();
-        for b in boxes {
+        for b in &boxes {
             total = total.union(b);
         }
         let pad =
             Vec3A::splat((total.diagonal().max_element() * 1e-5).max(f32::MIN_POSITIVE * 1e6));
-        let padded: Vec<Aabb> = boxes
-            .iter()
-            .map(|b| Aabb::new(b.min - pad, b.max + pad))
-            .collect();
+        // In place: a copy of a million boxes is 32 MB of fresh pages.
+        for b in &mut boxes {
+            *b = Aabb::new(b.min - pad, b.max + pad);
+        }
+        let padded = boxes;
         // obvhs's PLOC build and reinsertion, then our greedy collapse into wide nodes
         // (`collapse`): no ray-octant child ordering (our traversals order children by
         // distance) and no cost table.
@@ -182,8 +183,7 @@ impl EntityTrees {
                 aabb_of(&[p(c[0]), p(c[1]), p(c[2])])
             })
             .collect();
-        let (faces, order) = WideTree::build(&boxes, mesh_build_params());
-        drop(boxes);
+        let (faces, order) = WideTree::build(boxes, mesh_build_params());
         let face_triangles: Vec<u32> = order.iter().map(|&k| live[k as usize]).collect();
         let face_corners: Vec<[u32; 3]> = face_triangles
             .iter()
@@ -206,7 +206,7 @@ impl EntityTrees {
             .iter()
             .map(|s| aabb_of(&[p(s.a), p(s.b)]))
             .collect();
-        let (edges, order) = WideTree::build(&boxes, mesh_build_params());
+        let (edges, order) = WideTree::build(boxes, mesh_build_params());
         let edge_segments: Vec<SegmentRef> = order.iter().map(|&k| segments[k as usize]).collect();
 
         let boxes: Vec<Aabb> = topology
@@ -214,7 +214,7 @@ impl EntityTrees {
             .iter()
             .map(|&v| aabb_of(&[p(v)]))
             .collect();
-        let (vertices, order) = WideTree::build(&boxes, mesh_build_params());
+        let (vertices, order) = WideTree::build(boxes, mesh_build_params());
         let vertex_points: Vec<u32> = order
             .iter()
             .map(|&k| topology.vertices[k as usize])
@@ -1169,7 +1169,7 @@ mod wide_tree_tests {
             segments.push(Aabb::new(Vec3A::new(a, 0.0, 0.0), Vec3A::new(b, 0.0, 0.0)));
             segments.push(Aabb::new(Vec3A::new(1.0, a, 0.0), Vec3A::new(1.0, b, 0.0)));
         }
-        let (tree, order) = WideTree::build(&segments, mesh_build_params());
+        let (tree, order) = WideTree::build(segments.clone(), mesh_build_params());
         assert_eq!(order.len(), segments.len());
         assert!(depth(&tree, 0) <= 8, "depth {}", depth(&tree, 0));
         // Every primitive is reachable through the traversal, exactly once.
