@@ -223,30 +223,41 @@ fn group_end(sorted: &[(u64, u32)], start: usize) -> usize {
 
 /// Maps every position index to the smallest index with bit-identical coordinates, so that
 /// meshes with split vertices (STL, per-face normals) still have connected topology.
+///
+/// An open-addressing table of first occurrences, filled in index order: a position's
+/// canonical index is the one already in the table with the same coordinates, if any. One
+/// probe sequence per position instead of a sort of all of them.
 fn weld_identical_positions(positions: &[Vec3]) -> Vec<u32> {
     // +0.0 and -0.0 weld together.
     let canon = |x: f32| if x == 0.0 { 0u32 } else { x.to_bits() };
-    let mut keyed: Vec<(u128, u32)> = positions
-        .iter()
-        .enumerate()
-        .map(|(i, p)| {
-            let key =
-                ((canon(p.x) as u128) << 64) | ((canon(p.y) as u128) << 32) | canon(p.z) as u128;
-            (key, i as u32)
-        })
-        .collect();
-    keyed.sort_unstable();
-    let mut weld = vec![0u32; positions.len()];
-    let mut i = 0;
-    while i < keyed.len() {
-        // Sorted by (key, index): the first of a run is the smallest index.
-        let (key, canonical) = keyed[i];
-        let mut j = i;
-        while j < keyed.len() && keyed[j].0 == key {
-            weld[keyed[j].1 as usize] = canonical;
-            j += 1;
+    let key = |p: &Vec3| [canon(p.x), canon(p.y), canon(p.z)];
+    const EMPTY: u32 = u32::MAX;
+    // At most half full, so probe sequences stay short.
+    let capacity = (positions.len() * 2).next_power_of_two().max(16);
+    let mask = capacity - 1;
+    let mut table = vec![EMPTY; capacity];
+    let mut weld = Vec::with_capacity(positions.len());
+    for (i, p) in positions.iter().enumerate() {
+        let k = key(p);
+        // A multiplicative mix of the three words; the high bits index the table.
+        let mixed = (u64::from(k[0]).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            ^ u64::from(k[1]).wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
+            ^ u64::from(k[2]).wrapping_mul(0x1656_67B1_9E37_79F9))
+        .wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        let mut slot = (mixed >> 32) as usize & mask;
+        loop {
+            let held = table[slot];
+            if held == EMPTY {
+                table[slot] = i as u32;
+                weld.push(i as u32);
+                break;
+            }
+            if key(&positions[held as usize]) == k {
+                weld.push(held);
+                break;
+            }
+            slot = (slot + 1) & mask;
         }
-        i = j;
     }
     weld
 }
@@ -486,4 +497,33 @@ fn chain_polylines(
         }
     }
     (offsets, points, breaks)
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::Vec3;
+
+    use super::weld_identical_positions;
+
+    /// Against the definition: the smallest index with bit-identical coordinates, +0.0 and
+    /// -0.0 alike, over positions drawn from a handful of values so that most repeat.
+    #[test]
+    fn welding_maps_each_position_to_its_first_identical_one() {
+        let values = [0.0f32, -0.0, 1.0, -1.0, 0.5, 1e-30, f32::MIN_POSITIVE, 3.25];
+        let mut x = 0x2545_F491_4F6C_DD1Du64;
+        let mut pick = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            values[(x % values.len() as u64) as usize]
+        };
+        for n in [0usize, 1, 2, 7, 100, 3000] {
+            let positions: Vec<Vec3> = (0..n).map(|_| Vec3::new(pick(), pick(), pick())).collect();
+            let same = |a: Vec3, b: Vec3| a.x == b.x && a.y == b.y && a.z == b.z;
+            let want: Vec<u32> = (0..n)
+                .map(|i| (0..=i).find(|&j| same(positions[j], positions[i])).unwrap() as u32)
+                .collect();
+            assert_eq!(weld_identical_positions(&positions), want, "{n} positions");
+        }
+    }
 }
