@@ -404,7 +404,7 @@ struct PickcubeBuilt {
 
 fn build_pickcube(w: &Workload) -> PickcubeBuilt {
     let desc = MeshDesc::new(Positions::packed_f32(&w.positions), &w.triangles);
-    let ((scene, mesh, snapshot), build_ms) = timing::time_ms(|| {
+    let ((scene, mesh, snapshot), build_ms) = timing::median_build_ms(timing::BUILDS, || {
         let mut scene = Scene::new();
         let mesh = scene.add_mesh(&desc).expect("valid mesh");
         scene
@@ -577,11 +577,11 @@ struct PickcubeFfi {
 impl PickcubeFfi {
     fn build(w: &Workload, fresh: bool, bytes_per_triangle: f64) -> Self {
         use pickcube::ffi::*;
-        let (scene, build_ms) = timing::time_ms(|| {
-            let mut scene = std::ptr::null_mut();
+        let (scene, build_ms) = timing::median_build_ms(timing::BUILDS, || {
+            let mut scene = OwnedScene(std::ptr::null_mut());
             // SAFETY: valid out-pointers; the mesh arrays outlive the call (copied inside).
             unsafe {
-                assert_eq!(pickcube_scene_create(&mut scene), PICKCUBE_OK);
+                assert_eq!(pickcube_scene_create(&mut scene.0), PICKCUBE_OK);
                 let mut desc = pickcube_mesh_desc_default();
                 desc.positions_f32 = w.positions.as_ptr();
                 desc.position_count = w.positions.len() / 3;
@@ -589,21 +589,21 @@ impl PickcubeFfi {
                 desc.triangle_index_count = w.triangles.len();
                 let mut mesh = 0;
                 assert_eq!(
-                    pickcube_scene_add_mesh(scene, &desc, &mut mesh),
+                    pickcube_scene_add_mesh(scene.0, &desc, &mut mesh),
                     PICKCUBE_OK
                 );
                 let t = pickcube_transform_identity();
                 let mut object = 0;
                 assert_eq!(
-                    pickcube_scene_add_object(scene, mesh, &t, 0, &mut object),
+                    pickcube_scene_add_object(scene.0, mesh, &t, 0, &mut object),
                     PICKCUBE_OK
                 );
-                assert_eq!(pickcube_scene_commit(scene), PICKCUBE_OK);
+                assert_eq!(pickcube_scene_commit(scene.0), PICKCUBE_OK);
             }
             scene
         });
         Self {
-            scene,
+            scene: std::mem::ManuallyDrop::new(scene).0,
             cursors: Vec::new(),
             fresh,
             build_ms,
@@ -620,6 +620,16 @@ impl PickcubeFfi {
 
     fn hit(hit: &pickcube::ffi::PickcubeHit) -> Option<&pickcube::ffi::PickcubeHit> {
         (hit.kind != pickcube::ffi::PICKCUBE_ENTITY_NONE).then_some(hit)
+    }
+}
+
+/// A scene handle that releases itself: the builds timed before the one kept.
+struct OwnedScene(*mut pickcube::ffi::PickcubeScene);
+
+impl Drop for OwnedScene {
+    fn drop(&mut self) {
+        // SAFETY: a scene created by `pickcube_scene_create` (or null), released once.
+        unsafe { pickcube::ffi::pickcube_scene_release(self.0) };
     }
 }
 
@@ -724,7 +734,7 @@ struct EmbreeSystem {
 #[cfg(pickcube_embree)]
 impl EmbreeSystem {
     fn build(device: &crate::embree::Device, w: &Workload) -> Self {
-        let (mesh, build_ms) = timing::time_ms(|| {
+        let (mesh, build_ms) = timing::median_build_ms(timing::BUILDS, || {
             crate::embree::EmbreeMesh::build(
                 device,
                 &w.positions,
@@ -1794,11 +1804,14 @@ pub fn markdown(records: &[Record], header: &str, command: &str, systems_note: &
     }
     let _ = writeln!(
         out,
-        "\nBytes: pickcube = `Mesh::memory_bytes()` (its trees, topology and own copy of the \
+        "\nBuild ms: the median of {builds} builds for pickcube (its Rust-API rows share one scene, \
+         each C-API row builds its own) and Embree, one build for the others (CGAL's and \
+         parry3d's bytes are measured over it).\n\nBytes: pickcube = `Mesh::memory_bytes()` (its trees, topology and own copy of the \
          positions); Embree = its memory monitor's bytes for the scene plus the shared vertex \
          and index buffers it reads; CGAL and parry3d = growth of the process's resident set \
          over the build (includes their copies of the geometry); boxes = 24 B of box per \
-         triangle plus positions and indices; naive = the positions it scans.\n"
+         triangle plus positions and indices; naive = the positions it scans.\n",
+        builds = timing::BUILDS
     );
     // Full table.
     let _ = writeln!(out, "## All measurements\n");

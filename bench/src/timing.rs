@@ -92,9 +92,46 @@ pub fn time_ms<R>(f: impl FnOnce() -> R) -> (R, f64) {
     (result, start.elapsed().as_secs_f64() * 1e3)
 }
 
+/// Builds timed for a build-time figure: one build varies by several percent on this host.
+pub const BUILDS: usize = 3;
+
+/// Runs `build` `builds` times (at least once) and returns the last result with the median
+/// time in ms. Each earlier result is dropped before the next build starts, outside the
+/// timing, so every build starts from the same heap.
+pub fn median_build_ms<R>(builds: usize, mut build: impl FnMut() -> R) -> (R, f64) {
+    let mut times = Vec::with_capacity(builds.max(1));
+    let mut last = None;
+    for _ in 0..builds.max(1) {
+        drop(last.take());
+        let (result, ms) = time_ms(&mut build);
+        times.push(ms);
+        last = Some(result);
+    }
+    times.sort_by(f64::total_cmp);
+    (last.expect("at least one build"), times[times.len() / 2])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn median_build_returns_the_last_result_and_the_middle_time() {
+        let mut n = 0;
+        let (last, ms) = median_build_ms(3, || {
+            n += 1;
+            std::thread::sleep(std::time::Duration::from_millis(if n == 2 {
+                30
+            } else {
+                1
+            }));
+            n
+        });
+        assert_eq!(last, 3);
+        // The times are about 1, 30 and 1 ms: the median is one of the short ones.
+        assert!(ms < 25.0, "{ms}");
+        assert_eq!(median_build_ms(0, || 7).0, 7);
+    }
 
     #[test]
     fn nearest_rank() {
