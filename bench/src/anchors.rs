@@ -371,8 +371,12 @@ fn face_request(pd: f64) -> PickRequest {
 
 trait System {
     fn name(&self) -> &'static str;
-    /// Build time of its structure, ms.
+    /// Build time of its structure (the first build), ms.
     fn build_ms(&self) -> f64;
+    /// Median time of rebuilding it in the same process, ms, where measured.
+    fn rebuild_ms(&self) -> Option<f64> {
+        None
+    }
     /// Bytes it holds per triangle.
     fn bytes_per_triangle(&self) -> f64;
     /// Whether it answers the same question (checked for agreement).
@@ -399,12 +403,13 @@ trait System {
 struct PickcubeBuilt {
     snapshot: std::sync::Arc<Snapshot>,
     build_ms: f64,
+    rebuild_ms: Option<f64>,
     bytes_per_triangle: f64,
 }
 
 fn build_pickcube(w: &Workload) -> PickcubeBuilt {
     let desc = MeshDesc::new(Positions::packed_f32(&w.positions), &w.triangles);
-    let ((scene, mesh, snapshot), build_ms) = timing::median_build_ms(timing::BUILDS, || {
+    let ((scene, mesh, snapshot), times) = timing::timed_builds(timing::BUILDS, || {
         let mut scene = Scene::new();
         let mesh = scene.add_mesh(&desc).expect("valid mesh");
         scene
@@ -416,7 +421,8 @@ fn build_pickcube(w: &Workload) -> PickcubeBuilt {
     let built = scene.mesh(mesh).expect("mesh");
     PickcubeBuilt {
         snapshot,
-        build_ms,
+        build_ms: times.first_ms,
+        rebuild_ms: times.rebuild_ms,
         bytes_per_triangle: built.memory_bytes() as f64 / built.triangle_count() as f64,
     }
 }
@@ -434,6 +440,9 @@ impl System for PickcubeFresh<'_> {
     }
     fn build_ms(&self) -> f64 {
         self.built.build_ms
+    }
+    fn rebuild_ms(&self) -> Option<f64> {
+        self.built.rebuild_ms
     }
     fn bytes_per_triangle(&self) -> f64 {
         self.built.bytes_per_triangle
@@ -468,6 +477,9 @@ impl System for PickcubeRaycast<'_> {
     fn build_ms(&self) -> f64 {
         self.built.build_ms
     }
+    fn rebuild_ms(&self) -> Option<f64> {
+        self.built.rebuild_ms
+    }
     fn bytes_per_triangle(&self) -> f64 {
         self.built.bytes_per_triangle
     }
@@ -500,6 +512,9 @@ impl System for PickcubeTopology<'_> {
     }
     fn build_ms(&self) -> f64 {
         self.built.build_ms
+    }
+    fn rebuild_ms(&self) -> Option<f64> {
+        self.built.rebuild_ms
     }
     fn bytes_per_triangle(&self) -> f64 {
         self.built.bytes_per_triangle
@@ -539,6 +554,9 @@ impl System for PickcubeCursor<'_> {
     fn build_ms(&self) -> f64 {
         self.built.build_ms
     }
+    fn rebuild_ms(&self) -> Option<f64> {
+        self.built.rebuild_ms
+    }
     fn bytes_per_triangle(&self) -> f64 {
         self.built.bytes_per_triangle
     }
@@ -570,14 +588,14 @@ struct PickcubeFfi {
     scene: *mut pickcube::ffi::PickcubeScene,
     cursors: Vec<*mut pickcube::ffi::PickcubeCursor>,
     fresh: bool,
-    build_ms: f64,
+    times: timing::BuildTimes,
     bytes_per_triangle: f64,
 }
 
 impl PickcubeFfi {
     fn build(w: &Workload, fresh: bool, bytes_per_triangle: f64) -> Self {
         use pickcube::ffi::*;
-        let (scene, build_ms) = timing::median_build_ms(timing::BUILDS, || {
+        let (scene, times) = timing::timed_builds(timing::BUILDS, || {
             let mut scene = OwnedScene(std::ptr::null_mut());
             // SAFETY: valid out-pointers; the mesh arrays outlive the call (copied inside).
             unsafe {
@@ -606,7 +624,7 @@ impl PickcubeFfi {
             scene: std::mem::ManuallyDrop::new(scene).0,
             cursors: Vec::new(),
             fresh,
-            build_ms,
+            times,
             bytes_per_triangle,
         }
     }
@@ -650,7 +668,10 @@ impl System for PickcubeFfi {
         }
     }
     fn build_ms(&self) -> f64 {
-        self.build_ms
+        self.times.first_ms
+    }
+    fn rebuild_ms(&self) -> Option<f64> {
+        self.times.rebuild_ms
     }
     fn bytes_per_triangle(&self) -> f64 {
         self.bytes_per_triangle
@@ -725,7 +746,7 @@ impl System for PickcubeFfi {
 #[cfg(pickcube_embree)]
 struct EmbreeSystem {
     mesh: crate::embree::EmbreeMesh,
-    build_ms: f64,
+    times: timing::BuildTimes,
     bytes_per_triangle: f64,
     pd: f64,
     calls: u64,
@@ -734,7 +755,7 @@ struct EmbreeSystem {
 #[cfg(pickcube_embree)]
 impl EmbreeSystem {
     fn build(device: &crate::embree::Device, w: &Workload) -> Self {
-        let (mesh, build_ms) = timing::median_build_ms(timing::BUILDS, || {
+        let (mesh, times) = timing::timed_builds(timing::BUILDS, || {
             crate::embree::EmbreeMesh::build(
                 device,
                 &w.positions,
@@ -746,7 +767,7 @@ impl EmbreeSystem {
         let bytes = mesh.bvh_bytes as f64 + 4.0 * (w.positions.len() + w.triangles.len()) as f64;
         Self {
             mesh,
-            build_ms,
+            times,
             bytes_per_triangle: bytes / w.triangle_count() as f64,
             pd: 0.0,
             calls: 0,
@@ -760,7 +781,10 @@ impl System for EmbreeSystem {
         "embree"
     }
     fn build_ms(&self) -> f64 {
-        self.build_ms
+        self.times.first_ms
+    }
+    fn rebuild_ms(&self) -> Option<f64> {
+        self.times.rebuild_ms
     }
     fn bytes_per_triangle(&self) -> f64 {
         self.bytes_per_triangle
@@ -1247,6 +1271,10 @@ fn record(
             ("pd_fraction".into(), Value::Number(pd / w.diagonal())),
             ("p999_us".into(), Value::Number(m.latency.p999_us)),
             ("queries".into(), Value::Number(m.queries as f64)),
+            (
+                "rebuild_ms".into(),
+                Value::Number(system.rebuild_ms().unwrap_or(f64::NAN)),
+            ),
             ("cpu".into(), Value::Text(facts.cpu.clone())),
             (
                 "pointer_chase_ns_64mib".into(),
@@ -1319,8 +1347,11 @@ fn run_workload(
         systems.retain(|s| s.name() == "pickcube" || only.iter().any(|o| o == s.name()));
     }
     for s in &systems {
+        let rebuild = s
+            .rebuild_ms()
+            .map_or(String::new(), |ms| format!(" (rebuild {ms:.1} ms)"));
         println!(
-            "    {:<20} build {:>9.1} ms, {:>6.1} bytes/triangle",
+            "    {:<20} build {:>9.1} ms{rebuild}, {:>6.1} bytes/triangle",
             s.name(),
             s.build_ms(),
             s.bytes_per_triangle()
@@ -1782,9 +1813,9 @@ pub fn markdown(records: &[Record], header: &str, command: &str, systems_note: &
     let _ = writeln!(out, "## Build time and memory\n");
     let _ = writeln!(
         out,
-        "| workload | triangles | system | build ms | bytes/triangle |"
+        "| workload | triangles | system | build ms | rebuild ms | bytes/triangle |"
     );
-    let _ = writeln!(out, "|---|---:|---|---:|---:|");
+    let _ = writeln!(out, "|---|---:|---|---:|---:|---:|");
     let mut seen: Vec<(String, String)> = Vec::new();
     for r in records {
         let key = (extra_text(r, "workload"), r.system.clone());
@@ -1794,24 +1825,31 @@ pub fn markdown(records: &[Record], header: &str, command: &str, systems_note: &
         seen.push(key);
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {:.1} | {:.1} |",
+            "| {} | {} | {} | {:.1} | {} | {:.1} |",
             extra_text(r, "workload"),
             r.triangles,
             r.system,
             r.build_ms,
+            match extra_number(r, "rebuild_ms") {
+                ms if ms.is_finite() => format!("{ms:.1}"),
+                _ => "–".into(),
+            },
             r.bytes_per_triangle
         );
     }
     let _ = writeln!(
         out,
-        "\nBuild ms: the median of {builds} builds for pickcube (its Rust-API rows share one scene, \
-         each C-API row builds its own) and Embree, one build for the others (CGAL's and \
-         parry3d's bytes are measured over it).\n\nBytes: pickcube = `Mesh::memory_bytes()` (its trees, topology and own copy of the \
+        "\nBuild ms: the first build in the process, what loading a model costs. Rebuild ms: \
+         the median of {rebuilds} more builds of the same mesh, what an edit costs once the \
+         allocator is warm: Embree keeps its memory pooled between scenes, pickcube's builds \
+         get fresh pages from the system allocator each time. Measured for pickcube (its \
+         Rust-API rows share one scene, each C-API row builds its own) and Embree; CGAL and \
+         parry3d are built once (their bytes are measured over that build).\n\nBytes: pickcube = `Mesh::memory_bytes()` (its trees, topology and own copy of the \
          positions); Embree = its memory monitor's bytes for the scene plus the shared vertex \
          and index buffers it reads; CGAL and parry3d = growth of the process's resident set \
          over the build (includes their copies of the geometry); boxes = 24 B of box per \
          triangle plus positions and indices; naive = the positions it scans.\n",
-        builds = timing::BUILDS
+        rebuilds = timing::BUILDS - 1
     );
     // Full table.
     let _ = writeln!(out, "## All measurements\n");

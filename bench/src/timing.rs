@@ -92,23 +92,38 @@ pub fn time_ms<R>(f: impl FnOnce() -> R) -> (R, f64) {
     (result, start.elapsed().as_secs_f64() * 1e3)
 }
 
-/// Builds timed for a build-time figure: one build varies by several percent on this host.
+/// Builds timed per system: the first, what loading a model costs, and two rebuilds, what
+/// an edit costs once the allocator has warmed up (Embree keeps its memory pooled between
+/// scenes; a build through the system allocator gets fresh pages each time).
 pub const BUILDS: usize = 3;
 
-/// Runs `build` `builds` times (at least once) and returns the last result with the median
-/// time in ms. Each earlier result is dropped before the next build starts, outside the
-/// timing, so every build starts from the same heap.
-pub fn median_build_ms<R>(builds: usize, mut build: impl FnMut() -> R) -> (R, f64) {
-    let mut times = Vec::with_capacity(builds.max(1));
-    let mut last = None;
-    for _ in 0..builds.max(1) {
-        drop(last.take());
+/// Build times in ms: the first build, and the median of the rebuilds after it.
+#[derive(Clone, Copy, Debug)]
+pub struct BuildTimes {
+    pub first_ms: f64,
+    pub rebuild_ms: Option<f64>,
+}
+
+/// Runs `build` `builds` times (at least once) and returns the last result with the times.
+/// Each earlier result is dropped before the next build starts, outside the timing.
+pub fn timed_builds<R>(builds: usize, mut build: impl FnMut() -> R) -> (R, BuildTimes) {
+    let (mut last, first_ms) = time_ms(&mut build);
+    let mut rebuilds = Vec::with_capacity(builds.saturating_sub(1));
+    for _ in 1..builds {
+        drop(last);
         let (result, ms) = time_ms(&mut build);
-        times.push(ms);
-        last = Some(result);
+        rebuilds.push(ms);
+        last = result;
     }
-    times.sort_by(f64::total_cmp);
-    (last.expect("at least one build"), times[times.len() / 2])
+    rebuilds.sort_by(f64::total_cmp);
+    let rebuild_ms = (!rebuilds.is_empty()).then(|| rebuilds[rebuilds.len() / 2]);
+    (
+        last,
+        BuildTimes {
+            first_ms,
+            rebuild_ms,
+        },
+    )
 }
 
 #[cfg(test)]
@@ -116,21 +131,20 @@ mod tests {
     use super::*;
 
     #[test]
-    fn median_build_returns_the_last_result_and_the_middle_time() {
+    fn timed_builds_keep_the_last_result_the_first_time_and_the_rebuilds_median() {
         let mut n = 0;
-        let (last, ms) = median_build_ms(3, || {
+        let (last, times) = timed_builds(4, || {
             n += 1;
-            std::thread::sleep(std::time::Duration::from_millis(if n == 2 {
-                30
-            } else {
-                1
-            }));
+            let ms = [20, 1, 30, 1][n - 1];
+            std::thread::sleep(std::time::Duration::from_millis(ms));
             n
         });
-        assert_eq!(last, 3);
-        // The times are about 1, 30 and 1 ms: the median is one of the short ones.
-        assert!(ms < 25.0, "{ms}");
-        assert_eq!(median_build_ms(0, || 7).0, 7);
+        assert_eq!(last, 4);
+        assert!(times.first_ms >= 20.0, "{times:?}");
+        // Rebuilds of about 1, 30 and 1 ms: the median is a short one.
+        assert!(times.rebuild_ms.is_some_and(|ms| ms < 25.0), "{times:?}");
+        let (one, times) = timed_builds(1, || 7);
+        assert_eq!((one, times.rebuild_ms), (7, None));
     }
 
     #[test]
