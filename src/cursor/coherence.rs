@@ -211,7 +211,7 @@ impl Coherence {
     /// The best entity of `kind` meeting the region at `frame`, answered from the kind's
     /// neutral zone: `Some(best)` (`best` may be `None`: nothing of the kind meets the region)
     /// while the zone holds, `None` when it does not and the trees must be searched.
-    #[inline]
+    #[inline(always)]
     fn zone_answer<'s>(
         &mut self,
         kind: EntityKind,
