@@ -222,6 +222,56 @@ fn dense_corners_are_answered_from_the_zone_while_the_answer_is_certain() {
     );
 }
 
+/// A point cloud spanning a million units, picked near one end: its mesh centre is far from
+/// the cursor, so its distances are rounded to a grid of 2⁻³⁴ (about 6e-11). A zone's rounding
+/// allowance must cover that, or a listed vertex is certified while an unlisted one is nearer
+/// by a few grid steps. Constants from a constructed case: the zone measured at `c` lists `b`
+/// and not the origin, which lies exactly at its clearance.
+#[test]
+fn a_far_mesh_centre_is_within_the_zone_rounding_allowance() {
+    let u = 2f64.powi(-34);
+    let h = 1_718_000.0 * u;
+    let cap = 17.0 * h;
+    let mut scene = Scene::new();
+    let cloud = scene
+        .add_mesh(&MeshDesc::new(
+            Positions::packed_f32(&[0.0, 0.0, 0.0, 1e6, 0.0, 0.0]),
+            &[],
+        ))
+        .unwrap();
+    scene.add_object(cloud, DAffine3::IDENTITY, 1).unwrap();
+    let b = [
+        f32::from_bits(0xb586_37bd),
+        f32::from_bits(0x375d_1111),
+        0.0,
+    ];
+    let single = scene
+        .add_mesh(&MeshDesc::new(Positions::packed_f32(&b), &[]))
+        .unwrap();
+    scene.add_object(single, DAffine3::IDENTITY, 2).unwrap();
+    let snapshot = scene.commit();
+    let request = PickRequest {
+        shape: pickcube::RegionShape::Sphere,
+        pick_distance: h,
+        filter: pickcube::EntityFilter::VERTEX,
+        ..PickRequest::default()
+    };
+    let c = DVec3::new(-(cap - u / 2.0 + u / 64.0), 0.0, 0.0);
+    let p = DVec3::new(-(1_500_000.0 * u + u / 2.0 - u / 64.0), 0.0, 0.0);
+    let mut cached = Cursor::new(request).unwrap();
+    let mut fresh = uncached(request);
+    for q in [c, p] {
+        let hit = cached.pick(&snapshot, q).unwrap();
+        assert_eq!(hit, fresh.pick(&snapshot, q).unwrap(), "at {q}");
+        assert_eq!(hit, oracle::pick(&snapshot, &request, q).unwrap(), "at {q}");
+    }
+    let at_p = cached
+        .pick(&snapshot, p)
+        .unwrap()
+        .expect("the origin is within reach");
+    assert_eq!(at_p.user_data, 1, "the origin, not b");
+}
+
 /// Hovering in empty space between objects (inside the box around all of them, so the
 /// object tree does not end the search at its root): after the first pick every search is
 /// skipped.

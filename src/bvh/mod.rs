@@ -1043,6 +1043,14 @@ impl FrozenObjectTree {
             boxes_overlap(root.aabb.min.as_dvec3(), root.aabb.max.as_dvec3(), min, max)
         })
     }
+
+    /// The largest absolute coordinate of any object's box (0 without objects): the scale of
+    /// the rounding in distances computed in world space.
+    pub(crate) fn magnitude(&self) -> f64 {
+        self.tree.nodes.first().map_or(0.0, |root| {
+            f64::from(root.aabb.min.abs().max(root.aabb.max.abs()).max_element())
+        })
+    }
 }
 
 #[cfg(test)]

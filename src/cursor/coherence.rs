@@ -164,10 +164,17 @@ fn circumradius(request: &PickRequest) -> f64 {
     }
 }
 
-/// Rounding allowance of the zone tests: the distances are computed in `f64` relative to the
-/// zone's centre and the cursor, far below this.
-fn zone_slack(zone: &NeutralZone, position: DVec3) -> f64 {
-    1e-12 * (zone.centre.abs().max_element() + position.abs().max_element() + 1.0)
+/// Rounding allowance of the zone tests. Distances are computed in `f64` from the objects'
+/// placements relative to the zone's centre or the cursor, so their rounding scales with the
+/// largest coordinate involved: the centre's, the cursor's, or any object's (an object whose
+/// mesh centre is far from the cursor rounds every distance to a coarse grid). This is far
+/// above those roundings.
+fn zone_slack(zone: &NeutralZone, position: DVec3, snapshot: &Snapshot) -> f64 {
+    1e-12
+        * (zone.centre.abs().max_element()
+            + position.abs().max_element()
+            + snapshot.tree.magnitude()
+            + 1.0)
         + 1e-9 * zone.clearance
 }
 
@@ -250,7 +257,7 @@ impl Coherence {
         let kind = [EntityKind::Vertex, EntityKind::Edge, EntityKind::Face][index];
         let position = frame.position;
         let zone = &self.zones[index];
-        let slack = zone_slack(zone, position);
+        let slack = zone_slack(zone, position, snapshot);
         let r = circumradius(request) * (1.0 + 1e-9);
         // Every unlisted primitive is farther than this from the cursor (distances are
         // 1-Lipschitz in the cursor's position).
@@ -637,7 +644,7 @@ impl Coherence {
             let face_zone_holds = request.filter.contains(EntityKind::Face) && {
                 let z = &self.zones[2];
                 let empty = z.near.first().map_or(z.clearance, |e| e.distance);
-                z.live && z.centre.distance(position) + zone_slack(z, position) < empty
+                z.live && z.centre.distance(position) + zone_slack(z, position, snapshot) < empty
             };
             let stamp = self.face_zone_stamp;
             let cached = matches!(&self.inside, Some((s, _)) if face_zone_holds && *s == stamp);
