@@ -126,8 +126,8 @@ proptest! {
 }
 
 /// A dense grid surface so the cache has many entries; a slow sweep across it must reuse them.
-#[test]
-fn a_slow_sweep_hits_the_cache_and_walks_the_trees_less() {
+/// A 61 × 61 grid over the unit square, lifted into a gentle wave (2 cm high).
+fn wavy_sheet() -> std::sync::Arc<pickcube::Snapshot> {
     let n = 60u32;
     let mut positions = Vec::new();
     for j in 0..=n {
@@ -151,7 +151,16 @@ fn a_slow_sweep_hits_the_cache_and_walks_the_trees_less() {
         ))
         .unwrap();
     scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
-    let snapshot = scene.commit();
+    scene.commit()
+}
+
+fn wave_height(x: f64, y: f64) -> f64 {
+    0.02 * (9.0 * x).sin() * (7.0 * y).cos()
+}
+
+#[test]
+fn a_slow_sweep_hits_the_cache_and_walks_the_trees_less() {
+    let snapshot = wavy_sheet();
     let request = PickRequest {
         pick_distance: 0.02,
         ..PickRequest::default()
@@ -162,7 +171,7 @@ fn a_slow_sweep_hits_the_cache_and_walks_the_trees_less() {
         let t = step as f64 / 400.0;
         let (x, y) = (0.2 + 0.6 * t, 0.3 + 0.1 * (t * 9.0).sin());
         // Hovering 5 mm (a quarter of the pick distance) above the wavy surface.
-        let p = DVec3::new(x, y, 0.02 * (9.0 * x).sin() * (7.0 * y).cos() + 0.005);
+        let p = DVec3::new(x, y, wave_height(x, y) + 0.005);
         assert_eq!(
             cached.pick(&snapshot, p).unwrap(),
             fresh.pick(&snapshot, p).unwrap(),
@@ -270,6 +279,38 @@ fn a_far_mesh_centre_is_within_the_zone_rounding_allowance() {
         .unwrap()
         .expect("the origin is within reach");
     assert_eq!(at_p.user_data, 1, "the origin, not b");
+}
+
+/// A cursor that speeds up tenfold and stays fast is a jump for a few steps, then a cursor
+/// that moves fast: its zones are measured and answer picks again.
+#[test]
+fn a_sustained_speed_up_stops_counting_as_jumps() {
+    let snapshot = wavy_sheet();
+    let request = PickRequest {
+        pick_distance: 0.02,
+        ..PickRequest::default()
+    };
+    let mut cached = Cursor::new(request).unwrap();
+    let mut fresh = uncached(request);
+    let (mut x, mut hits_when_fast) = (0.1f64, 0);
+    for step in 0..300 {
+        x += if step < 100 { 0.0005 } else { 0.005 };
+        let y = 0.5 + 0.2 * (3.0 * x).sin();
+        let p = DVec3::new(x.min(0.95), y, wave_height(x, y) + 0.005);
+        let before = cached.stats().cache_hits;
+        assert_eq!(
+            cached.pick(&snapshot, p).unwrap(),
+            fresh.pick(&snapshot, p).unwrap(),
+            "step {step}"
+        );
+        if step >= 150 {
+            hits_when_fast += cached.stats().cache_hits - before;
+        }
+    }
+    assert!(
+        hits_when_fast > 100,
+        "{hits_when_fast} cache hits in the last 150 picks"
+    );
 }
 
 /// Hovering in empty space between objects (inside the box around all of them, so the

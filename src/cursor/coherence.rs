@@ -500,9 +500,14 @@ impl Coherence {
             // measurement: the cursor may jump again, and a measurement costs more than a
             // pick. The next coherent step measures.
             self.jumped = self.step_estimate.is_some() && step > JUMP_STEPS * estimate;
-            if !self.jumped {
-                self.step_estimate = Some(0.7 * estimate + 0.3 * step);
-            }
+            // A jump doubles the estimate instead of entering it: one teleport barely moves
+            // it, and a cursor that really sped up stops counting as jumping after a few
+            // steps (it would otherwise skip every zone and warm start from then on).
+            self.step_estimate = Some(if self.jumped {
+                2.0 * estimate
+            } else {
+                0.7 * estimate + 0.3 * step
+            });
         }
         self.last_position = Some(position);
 
