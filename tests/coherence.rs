@@ -313,6 +313,47 @@ fn a_sustained_speed_up_stops_counting_as_jumps() {
     );
 }
 
+/// A sliver (doubled area 1.9e-8 of its longest edge squared, above the degenerate cut) picked
+/// a tenth of a micrometre off it, twice: both picks find it, cached as fresh.
+#[test]
+fn a_sliver_is_found_at_its_distance() {
+    let mut scene = Scene::new();
+    let mesh = scene
+        .add_mesh(&MeshDesc::new(
+            Positions::packed_f32(&[0.5, 0.5, 1.0, -1.5, 0.5, 1.0, 2.089_759_8, 0.5, 1.000_000_1]),
+            &[0, 1, 2],
+        ))
+        .unwrap();
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let snapshot = scene.commit();
+    let request = PickRequest {
+        shape: pickcube::RegionShape::Sphere,
+        pick_distance: 0.01,
+        filter: pickcube::EntityFilter::FACE,
+        ..PickRequest::default()
+    };
+    let mut cached = Cursor::new(request).unwrap();
+    let mut fresh = uncached(request);
+    for p in [
+        DVec3::new(
+            -1.062_037_373_370_898_8,
+            0.499_999_949_204_658_96,
+            1.000_000_002_611_227_5,
+        ),
+        DVec3::new(
+            -1.062_037_297_224_791_3,
+            0.499_999_878_378_662_1,
+            1.000_000_037_517_420_5,
+        ),
+    ] {
+        let hit = cached.pick(&snapshot, p).unwrap();
+        assert_eq!(hit, fresh.pick(&snapshot, p).unwrap(), "at {p}");
+        let hit = hit.expect("the sliver is within reach");
+        assert!(hit.distance < 1e-6, "{hit:?}");
+        assert!(hit.point.distance(p) < 1e-6, "{hit:?}");
+    }
+}
+
 /// Hovering in empty space between objects (inside the box around all of them, so the
 /// object tree does not end the search at its root): after the first pick every search is
 /// skipped.

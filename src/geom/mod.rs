@@ -40,8 +40,10 @@ pub enum TriangleRegion {
 
 /// Closest point to `p` on triangle `abc` (Ericson, *Real-Time Collision Detection* 5.1.5).
 ///
-/// Works for degenerate triangles too (the result is then a closest point on the degenerate
-/// shape, up to rounding).
+/// Works for degenerate and thin triangles too. Ericson's interior barycentrics are
+/// differences of products that cancel on a sliver (their rounding grows as the inverse
+/// squared sine of its angles), so a triangle whose doubled area is below a thousandth of its
+/// longest edge squared takes [`closest_point_on_thin_triangle`] instead.
 #[inline(always)]
 pub fn closest_point_on_triangle(
     p: DVec3,
@@ -87,30 +89,61 @@ pub fn closest_point_on_triangle(
         let w = if denom > 0.0 { (d4 - d3) / denom } else { 0.0 };
         return (b + (c - b) * w, TriangleRegion::Edge(1));
     }
+    // va + vb + vc = |ab × ac|², the doubled area squared.
     let sum = va + vb + vc;
-    if sum.is_nan() || sum <= 0.0 {
-        // Degenerate (collinear) triangle that slipped past the region tests: fall back to the
-        // closest of the three edges, which is exact for a degenerate triangle.
-        let (p0, _) = closest_point_on_segment(p, a, b);
-        let (p1, _) = closest_point_on_segment(p, b, c);
-        let (p2, _) = closest_point_on_segment(p, c, a);
-        let (d0, d1, d2) = (
-            p0.distance_squared(p),
-            p1.distance_squared(p),
-            p2.distance_squared(p),
-        );
-        return if d0 <= d1 && d0 <= d2 {
-            (p0, TriangleRegion::Edge(0))
-        } else if d1 <= d2 {
-            (p1, TriangleRegion::Edge(1))
-        } else {
-            (p2, TriangleRegion::Edge(2))
-        };
+    let longest = ab
+        .length_squared()
+        .max(ac.length_squared())
+        .max((c - b).length_squared());
+    if sum.is_nan() || sum <= 1e-6 * longest * longest {
+        return closest_point_on_thin_triangle(p, a, b, c);
     }
     let denom = 1.0 / sum;
     let v = vb * denom;
     let w = vc * denom;
     (a + ab * v + ac * w, TriangleRegion::Interior)
+}
+
+/// [`closest_point_on_triangle`] for thin and degenerate triangles: the nearest of the closest
+/// points on the three edges, and of the projection onto the plane when it falls inside.
+/// The plane comes from the cross product of two edges and the inside test from triple
+/// products, which stay accurate on a sliver; for a collinear triangle (no plane) the edges
+/// alone are exact.
+#[cold]
+fn closest_point_on_thin_triangle(
+    p: DVec3,
+    a: DVec3,
+    b: DVec3,
+    c: DVec3,
+) -> (DVec3, TriangleRegion) {
+    let (p0, _) = closest_point_on_segment(p, a, b);
+    let (p1, _) = closest_point_on_segment(p, b, c);
+    let (p2, _) = closest_point_on_segment(p, c, a);
+    let (d0, d1, d2) = (
+        p0.distance_squared(p),
+        p1.distance_squared(p),
+        p2.distance_squared(p),
+    );
+    let mut best = if d0 <= d1 && d0 <= d2 {
+        (p0, TriangleRegion::Edge(0), d0)
+    } else if d1 <= d2 {
+        (p1, TriangleRegion::Edge(1), d1)
+    } else {
+        (p2, TriangleRegion::Edge(2), d2)
+    };
+    let n = (b - a).cross(c - a);
+    let nn = n.length_squared();
+    if nn > 0.0 && nn.is_finite() {
+        let q = p - n * ((p - a).dot(n) / nn);
+        let inside = (b - a).cross(q - a).dot(n) >= 0.0
+            && (c - b).cross(q - b).dot(n) >= 0.0
+            && (a - c).cross(q - c).dot(n) >= 0.0;
+        let dq = q.distance_squared(p);
+        if inside && dq < best.2 {
+            best = (q, TriangleRegion::Interior, dq);
+        }
+    }
+    (best.0, best.1)
 }
 
 /// Squared distance from `p` to the axis-aligned box `[min, max]` (0 inside).
@@ -387,6 +420,75 @@ mod tests {
             let brute = brute_closest_on_triangle(p, a, b, c);
             assert!(d <= brute + 1e-12, "{p}: {d} > {brute}");
             assert!(brute - d < 1e-2, "{p}: {d} vs {brute}");
+        }
+    }
+
+    /// Slivers: two nearly opposite edges (a vertex angle near 180°) and needles (one tiny
+    /// angle), with cursors on, beside and off them. The result lies on the triangle (its
+    /// distance to the plane and to the edges' hull is within rounding) and no point of the
+    /// triangle sampled densely along its edges and across it is nearer.
+    #[test]
+    fn closest_point_on_slivers_lies_on_them_and_is_nearest() {
+        let slivers = [
+            // The case that broke Ericson's interior branch: doubled area / longest² = 1.9e-8.
+            (
+                DVec3::new(0.5, 0.5, 1.0),
+                DVec3::new(-1.5, 0.5, 1.0),
+                DVec3::new(2.089_759_8, 0.5, 1.000_000_1),
+            ),
+            (
+                DVec3::ZERO,
+                DVec3::new(1.0, 1e-5, 0.0),
+                DVec3::new(2.0, 0.0, 1e-6),
+            ),
+            (
+                DVec3::ZERO,
+                DVec3::new(1.0, 0.0, 0.0),
+                DVec3::new(1.0, 1e-4, 1e-4),
+            ),
+            (
+                DVec3::ZERO,
+                DVec3::new(1e3, 0.0, 0.0),
+                DVec3::new(2e3, 1e-3, 0.0),
+            ),
+        ];
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        let mut unit = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for (a, b, c) in slivers {
+            let scale = (b - a).length().max((c - a).length());
+            for k in 0..40 {
+                let (u, v) = (unit(), unit());
+                let (u, v) = if u + v > 1.0 {
+                    (1.0 - u, 1.0 - v)
+                } else {
+                    (u, v)
+                };
+                let on = a + (b - a) * u + (c - a) * v;
+                let off = DVec3::new(unit() - 0.5, unit() - 0.5, unit() - 0.5);
+                // On the sliver, a hair beside it, and well off it.
+                let p = on + off * scale * [0.0, 1e-7, 1e-3, 0.3][k % 4];
+                let (q, _) = closest_point_on_triangle(p, a, b, c);
+                let d = q.distance(p);
+                let brute = brute_closest_on_triangle(p, a, b, c);
+                let tolerance = 1e-9 * scale;
+                assert!(d <= brute + tolerance, "{p}: {d} > sampled {brute}");
+                // On the triangle: in its plane's reach and within the box of its corners.
+                let (lo, hi) = (a.min(b).min(c), a.max(b).max(c));
+                assert!(
+                    q.cmpge(lo - tolerance).all() && q.cmple(hi + tolerance).all(),
+                    "{q} outside the triangle's box"
+                );
+                assert!(
+                    d <= p.distance(on) + tolerance,
+                    "{p}: {d} > {}",
+                    p.distance(on)
+                );
+            }
         }
     }
 
