@@ -235,6 +235,7 @@ fn weld_identical_positions(positions: &[Vec3]) -> Vec<u32> {
     // At most half full, so probe sequences stay short.
     let capacity = (positions.len() * 2).next_power_of_two().max(16);
     let mask = capacity - 1;
+    let shift = 64 - capacity.trailing_zeros();
     let mut table = vec![EMPTY; capacity];
     let mut weld = Vec::with_capacity(positions.len());
     for (i, p) in positions.iter().enumerate() {
@@ -244,7 +245,7 @@ fn weld_identical_positions(positions: &[Vec3]) -> Vec<u32> {
             ^ u64::from(k[1]).wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
             ^ u64::from(k[2]).wrapping_mul(0x1656_67B1_9E37_79F9))
         .wrapping_mul(0x9E37_79B9_7F4A_7C15);
-        let mut slot = (mixed >> 32) as usize & mask;
+        let mut slot = (mixed >> shift) as usize;
         loop {
             let held = table[slot];
             if held == EMPTY {
