@@ -43,7 +43,7 @@ pub enum TriangleRegion {
 /// Works for degenerate and thin triangles too. Ericson's interior barycentrics are
 /// differences of products that cancel on a sliver (their rounding grows as the inverse
 /// squared sine of its angles), so a triangle whose doubled area is below a thousandth of its
-/// longest edge squared takes [`closest_point_on_thin_triangle`] instead.
+/// longest edge squared is answered from its three edges and a plane projection instead.
 #[inline(always)]
 pub fn closest_point_on_triangle(
     p: DVec3,
