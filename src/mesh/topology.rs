@@ -226,7 +226,9 @@ fn group_end(sorted: &[(u64, u32)], start: usize) -> usize {
 ///
 /// An open-addressing table of first occurrences, filled in index order: a position's
 /// canonical index is the one already in the table with the same coordinates, if any. One
-/// probe sequence per position instead of a sort of all of them.
+/// probe sequence per position instead of a sort of all of them. The table's hash is drawn at
+/// random for each mesh (multiply-add-shift over the three coordinate words), so no file can
+/// be made to collide on purpose; the result does not depend on it.
 fn weld_identical_positions(positions: &[Vec3]) -> Vec<u32> {
     // +0.0 and -0.0 weld together.
     let canon = |x: f32| if x == 0.0 { 0u32 } else { x.to_bits() };
@@ -238,13 +240,17 @@ fn weld_identical_positions(positions: &[Vec3]) -> Vec<u32> {
     let shift = 64 - capacity.trailing_zeros();
     let mut table = vec![EMPTY; capacity];
     let mut weld = Vec::with_capacity(positions.len());
+    let random = std::collections::hash_map::RandomState::new();
+    let draw = |n: u64| std::hash::BuildHasher::hash_one(&random, n);
+    let (a0, a1, a2, b) = (draw(0), draw(1), draw(2), draw(3));
     for (i, p) in positions.iter().enumerate() {
         let k = key(p);
-        // A multiplicative mix of the three words; the high bits index the table.
-        let mixed = (u64::from(k[0]).wrapping_mul(0x9E37_79B9_7F4A_7C15)
-            ^ u64::from(k[1]).wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
-            ^ u64::from(k[2]).wrapping_mul(0x1656_67B1_9E37_79F9))
-        .wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        // The high bits of a random affine combination of the words index the table.
+        let mixed = a0
+            .wrapping_mul(u64::from(k[0]))
+            .wrapping_add(a1.wrapping_mul(u64::from(k[1])))
+            .wrapping_add(a2.wrapping_mul(u64::from(k[2])))
+            .wrapping_add(b);
         let mut slot = (mixed >> shift) as usize;
         loop {
             let held = table[slot];
