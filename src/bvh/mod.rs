@@ -90,8 +90,13 @@ impl WideTree {
         }
         let pad =
             Vec3A::splat((total.diagonal().max_element() * 1e-5).max(f32::MIN_POSITIVE * 1e6));
-        // In place: a copy of a million boxes is 32 MB of fresh pages.
-        for b in &mut boxes {
+        // Each box's padding varies by up to 6 % with its index: evenly spaced equal boxes (points
+        // on a line at integer coordinates) otherwise tie in every merge cost, and PLOC merges
+        // so few pairs per pass that its build turns quadratic. In place: a copy of a million
+        // boxes is 32 MB of fresh pages.
+        for (i, b) in boxes.iter_mut().enumerate() {
+            let jitter = ((i as u32).wrapping_mul(0x9E37_79B9) >> 24) as f32 / 4096.0;
+            let pad = pad * (1.0 + jitter);
             *b = Aabb::new(b.min - pad, b.max + pad);
         }
         let padded = boxes;
