@@ -402,8 +402,7 @@ trait System {
 
 struct PickcubeBuilt {
     snapshot: std::sync::Arc<Snapshot>,
-    build_ms: f64,
-    rebuild_ms: Option<f64>,
+    times: timing::BuildTimes,
     bytes_per_triangle: f64,
 }
 
@@ -421,8 +420,7 @@ fn build_pickcube(w: &Workload) -> PickcubeBuilt {
     let built = scene.mesh(mesh).expect("mesh");
     PickcubeBuilt {
         snapshot,
-        build_ms: times.first_ms,
-        rebuild_ms: times.rebuild_ms,
+        times,
         bytes_per_triangle: built.memory_bytes() as f64 / built.triangle_count() as f64,
     }
 }
@@ -439,10 +437,10 @@ impl System for PickcubeFresh<'_> {
         "pickcube"
     }
     fn build_ms(&self) -> f64 {
-        self.built.build_ms
+        self.built.times.first_ms
     }
     fn rebuild_ms(&self) -> Option<f64> {
-        self.built.rebuild_ms
+        self.built.times.rebuild_ms
     }
     fn bytes_per_triangle(&self) -> f64 {
         self.built.bytes_per_triangle
@@ -475,10 +473,10 @@ impl System for PickcubeRaycast<'_> {
         "pickcube-raycast"
     }
     fn build_ms(&self) -> f64 {
-        self.built.build_ms
+        self.built.times.first_ms
     }
     fn rebuild_ms(&self) -> Option<f64> {
-        self.built.rebuild_ms
+        self.built.times.rebuild_ms
     }
     fn bytes_per_triangle(&self) -> f64 {
         self.built.bytes_per_triangle
@@ -511,10 +509,10 @@ impl System for PickcubeTopology<'_> {
         "pickcube-topology"
     }
     fn build_ms(&self) -> f64 {
-        self.built.build_ms
+        self.built.times.first_ms
     }
     fn rebuild_ms(&self) -> Option<f64> {
-        self.built.rebuild_ms
+        self.built.times.rebuild_ms
     }
     fn bytes_per_triangle(&self) -> f64 {
         self.built.bytes_per_triangle
@@ -552,10 +550,10 @@ impl System for PickcubeCursor<'_> {
         "pickcube-cursor"
     }
     fn build_ms(&self) -> f64 {
-        self.built.build_ms
+        self.built.times.first_ms
     }
     fn rebuild_ms(&self) -> Option<f64> {
-        self.built.rebuild_ms
+        self.built.times.rebuild_ms
     }
     fn bytes_per_triangle(&self) -> f64 {
         self.built.bytes_per_triangle

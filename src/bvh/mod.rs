@@ -99,14 +99,13 @@ impl WideTree {
             let pad = pad * (1.0 + jitter);
             *b = Aabb::new(b.min - pad, b.max + pad);
         }
-        let padded = boxes;
         // obvhs's PLOC build and reinsertion, then our greedy collapse into wide nodes
         // (`collapse`): no ray-octant child ordering (our traversals order children by
         // distance) and no cost table.
-        let mut binary = PlocBuilder::with_capacity(padded.len()).build(
+        let mut binary = PlocBuilder::with_capacity(boxes.len()).build(
             params.ploc_search_distance,
-            &padded,
-            (0..padded.len() as u32).collect::<Vec<_>>(),
+            &boxes,
+            (0..boxes.len() as u32).collect::<Vec<_>>(),
             params.sort_precision,
             params.search_depth_threshold,
         );

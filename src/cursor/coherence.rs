@@ -239,14 +239,14 @@ impl Coherence {
             self.drop_zone(index);
             return None;
         }
-        self.zone_answer_near(index, moved, snapshot, request, frame, frames, scratch)
+        self.zone_answer_near(kind, moved, snapshot, request, frame, frames, scratch)
     }
 
     /// [`Self::zone_answer`] for a cursor within the zone's clearance of its centre.
     #[allow(clippy::too_many_arguments)]
     fn zone_answer_near<'s>(
         &mut self,
-        index: usize,
+        kind: EntityKind,
         moved: f64,
         snapshot: &'s Snapshot,
         request: &PickRequest,
@@ -254,7 +254,7 @@ impl Coherence {
         frames: &mut FrameCache<'s>,
         scratch: &mut QueryScratch,
     ) -> Option<Option<Candidate>> {
-        let kind = [EntityKind::Vertex, EntityKind::Edge, EntityKind::Face][index];
+        let index = kind_index(kind);
         let position = frame.position;
         let zone = &self.zones[index];
         let slack = zone_slack(zone, position, snapshot);
@@ -426,14 +426,32 @@ impl Coherence {
         true
     }
 
-    /// Records the work of one tree search of `kind`.
-    fn note_search(&mut self, kind: EntityKind, work: f64) {
+    /// After a tree search of `kind` that took `work` and found `best` (the distance of its
+    /// answer): records the work and measures the kind's zone. Returns whether it measured
+    /// (which replaces the candidate objects in `scratch`). After a jump neither happens: the
+    /// cursor may jump again, and a measurement costs more than a pick.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn learn_from_search(
+        &mut self,
+        kind: EntityKind,
+        work: f64,
+        best: Option<f64>,
+        snapshot: &Snapshot,
+        request: &PickRequest,
+        position: DVec3,
+        scratch: &mut QueryScratch,
+    ) -> bool {
+        if self.jumped {
+            return false;
+        }
         let w = &mut self.search_work[kind_index(kind)];
         *w = if *w == 0.0 {
             work
         } else {
             0.8 * *w + 0.2 * work
         };
+        self.measure_zone(kind, snapshot, request, position, best, scratch)
     }
 
     /// The previous winner re-evaluated at this position, if it still meets the region.
@@ -448,6 +466,10 @@ impl Coherence {
         moved: f64,
         frames: &mut FrameCache<'s>,
     ) -> Option<Candidate> {
+        // After a jump the previous winner is almost never near.
+        if self.jumped {
+            return None;
+        }
         let winner = self.winner.filter(|w| w.kind == kind)?;
         let request = self.request?;
         if winner.kind == EntityKind::Vertex && moved > 2.0 * circumradius(&request) * (1.0 + 1e-9)
@@ -535,13 +557,7 @@ impl Coherence {
                     answered_any = true;
                     found = answer;
                 } else {
-                    // After a jump the previous winner is almost never near: a fresh pick's
-                    // search, with no zone bookkeeping either.
-                    let mut start = if self.jumped {
-                        None
-                    } else {
-                        self.warm_start(snapshot, &frame, kind, moved, &mut frames)
-                    };
+                    let mut start = self.warm_start(snapshot, &frame, kind, moved, &mut frames);
                     if kind == EntityKind::Face {
                         if let Some(c) = face_candidate(snapshot, &frame, known_face, &mut frames) {
                             offer(&mut start, request.priority, c);
@@ -561,12 +577,12 @@ impl Coherence {
                         &mut frames,
                         start,
                     );
-                    if !self.jumped {
-                        self.note_search(kind, work(scratch) - before);
-                        let best = found.map(|c| c.hit.distance);
-                        if self.measure_zone(kind, snapshot, request, position, best, scratch) {
-                            have_objects = false;
-                        }
+                    let searched = work(scratch) - before;
+                    let best = found.map(|c| c.hit.distance);
+                    if self.learn_from_search(
+                        kind, searched, best, snapshot, request, position, scratch,
+                    ) {
+                        have_objects = false;
                     }
                 }
                 if found.is_some() {
@@ -595,7 +611,6 @@ impl Coherence {
             if m > 0 {
                 if let Some(c) = self
                     .winner
-                    .filter(|_| !self.jumped)
                     .and_then(|w| self.warm_start(snapshot, &frame, w.kind, moved, &mut frames))
                 {
                     offer(&mut found, request.priority, c);
@@ -616,15 +631,10 @@ impl Coherence {
                     &mut frames,
                     found,
                 );
-                if !self.jumped {
-                    let share = (work(scratch) - before) / m as f64;
-                    for &kind in &open[..m] {
-                        self.note_search(kind, share);
-                    }
-                    for &kind in &open[..m] {
-                        let best = found.filter(|c| c.hit.kind == kind).map(|c| c.hit.distance);
-                        self.measure_zone(kind, snapshot, request, position, best, scratch);
-                    }
+                let share = (work(scratch) - before) / m as f64;
+                for &kind in &open[..m] {
+                    let best = found.filter(|c| c.hit.kind == kind).map(|c| c.hit.distance);
+                    self.learn_from_search(kind, share, best, snapshot, request, position, scratch);
                 }
             }
         }
