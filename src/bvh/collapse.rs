@@ -248,32 +248,53 @@ impl Sizes {
     }
 }
 
-/// The [`Sizes`] of every binary node, in one depth-first pass: a node is read when it is
-/// first reached, and its numbers are summed from its children's when they are done.
+/// The [`Sizes`] of every binary node.
+///
+/// PLOC stores children after their parents, and the reinsertion pass moves only a few nodes,
+/// so one pass from the last node to the first finds almost every node's children done:
+/// sequential reads, where a depth-first walk chases one child pointer after another through
+/// the whole node array (twice as slow at a million triangles). A node is done once its count
+/// is set (every subtree holds a primitive). The few nodes above a child stored before its
+/// parent are finished by a depth-first walk from the root that enters only unfinished nodes.
 fn subtree_sizes(bvh2: &Bvh2, max_leaf: u32) -> Sizes {
     let binary = &bvh2.nodes;
+    let combine = |l: [u32; 2], r: [u32; 2]| {
+        let count = l[0] + r[0];
+        let cover = if count <= max_leaf {
+            1
+        } else {
+            l[1].saturating_add(r[1])
+        };
+        [count, cover]
+    };
     let mut per_node = vec![[0u32; 2]; binary.len()];
-    // (node, its first child, whether its children are done); a leaf is finished at once.
-    let mut stack = vec![(0u32, 0u32, false)];
-    while let Some((i, first, children_done)) = stack.pop() {
+    for (i, node) in binary.iter().enumerate().rev() {
+        if node.is_leaf() {
+            per_node[i] = [node.prim_count, 1];
+        } else {
+            let first = node.first_index as usize;
+            let (l, r) = (per_node[first], per_node[first + 1]);
+            if l[0] != 0 && r[0] != 0 {
+                per_node[i] = combine(l, r);
+            }
+        }
+    }
+    // (unfinished node, whether its children are finished)
+    let mut stack = Vec::new();
+    if per_node.first().is_some_and(|root| root[0] == 0) {
+        stack.push((0u32, false));
+    }
+    while let Some((i, children_done)) = stack.pop() {
+        let first = binary[i as usize].first_index as usize;
         if children_done {
-            let (l, r) = (per_node[first as usize], per_node[first as usize + 1]);
-            let count = l[0] + r[0];
-            let cover = if count <= max_leaf {
-                1
-            } else {
-                l[1].saturating_add(r[1])
-            };
-            per_node[i as usize] = [count, cover];
+            per_node[i as usize] = combine(per_node[first], per_node[first + 1]);
             continue;
         }
-        let node = &binary[i as usize];
-        if node.is_leaf() {
-            per_node[i as usize] = [node.prim_count, 1];
-        } else {
-            stack.push((i, node.first_index, true));
-            stack.push((node.first_index + 1, 0, false));
-            stack.push((node.first_index, 0, false));
+        stack.push((i, true));
+        for child in [first, first + 1] {
+            if per_node[child][0] == 0 {
+                stack.push((child as u32, false));
+            }
         }
     }
     Sizes { per_node }
@@ -421,6 +442,83 @@ mod shape_tests {
             nodes,
             primitive_indices: (0..n).collect(),
             ..Default::default()
+        }
+    }
+
+    /// The same tree with its sibling pairs stored in a random order (the root stays first), so
+    /// that many children sit before their parents, as after obvhs's reinsertion pass.
+    fn shuffled(bvh2: &Bvh2, rng: &mut Rng) -> Bvh2 {
+        let pairs = (bvh2.nodes.len() - 1) / 2;
+        let mut place: Vec<usize> = (0..pairs).collect();
+        for k in (1..pairs).rev() {
+            place.swap(k, (rng.next() % (k as u64 + 1)) as usize);
+        }
+        // Pair p (nodes 2p+1, 2p+2) moves to slot place[p].
+        let moved = |i: usize| {
+            if i == 0 {
+                0
+            } else {
+                2 * place[(i - 1) / 2] + 1 + (i - 1) % 2
+            }
+        };
+        let mut nodes = bvh2.nodes.clone();
+        for (i, node) in bvh2.nodes.iter().enumerate() {
+            let mut node = *node;
+            if !node.is_leaf() {
+                node.first_index = moved(node.first_index as usize) as u32;
+            }
+            nodes[moved(i)] = node;
+        }
+        Bvh2 {
+            nodes,
+            primitive_indices: bvh2.primitive_indices.clone(),
+            ..Default::default()
+        }
+    }
+
+    /// Subtree primitive count and cover by plain recursion.
+    fn reference_sizes(bvh2: &Bvh2, max_leaf: u32, i: usize) -> [u32; 2] {
+        let node = &bvh2.nodes[i];
+        if node.is_leaf() {
+            return [node.prim_count, 1];
+        }
+        let f = node.first_index as usize;
+        let (l, r) = (
+            reference_sizes(bvh2, max_leaf, f),
+            reference_sizes(bvh2, max_leaf, f + 1),
+        );
+        let count = l[0] + r[0];
+        [count, if count <= max_leaf { 1 } else { l[1] + r[1] }]
+    }
+
+    #[test]
+    fn subtree_sizes_do_not_depend_on_the_node_order() {
+        let mut rng = Rng(0x0bad_cafe_f00d_1234);
+        for round in 0..200 {
+            let n = 1 + (rng.next() % 400) as u32;
+            let boxes = random_boxes(n as usize, &mut rng, 10.0, 0.0);
+            let mut r2 = Rng(rng.next() | 1);
+            let mut split = |c: u32| 1 + (r2.next() % c as u64) as u32;
+            let ordered = tree(n, &boxes, &mut split);
+            let shuffled = shuffled(&ordered, &mut rng);
+            for bvh2 in [&ordered, &shuffled] {
+                for max_leaf in 1..=3 {
+                    let sizes = super::subtree_sizes(bvh2, max_leaf);
+                    for i in 0..bvh2.nodes.len() {
+                        assert_eq!(
+                            sizes.per_node[i],
+                            reference_sizes(bvh2, max_leaf, i),
+                            "round {round} n {n} node {i} max_leaf {max_leaf}"
+                        );
+                    }
+                }
+            }
+            check(
+                &shuffled,
+                &boxes,
+                3,
+                &format!("round {round} n {n} shuffled"),
+            );
         }
     }
 
