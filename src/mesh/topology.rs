@@ -35,32 +35,16 @@ impl Topology {
         triangles: &[[u32; 3]],
     ) -> Result<Self> {
         let weld = weld_identical_positions(positions);
-        let degenerate: Vec<bool> = triangles
-            .iter()
-            .map(|t| is_degenerate(positions, &weld, t))
-            .collect();
-        let normals: Vec<DVec3> = triangles
-            .iter()
-            .map(|t| triangle_normal(positions, t))
-            .collect();
+        let (degenerate, normals) = degeneracy_and_normals(positions, &weld, triangles);
 
         // Undirected welded edges of every triangle with three distinct welded corners, sorted
         // so that the triangles sharing an edge are adjacent in the list. A counting sort by
         // the smaller end followed by tiny per-vertex sorts is linear in practice.
         let half_edges = sorted_half_edges(triangles, &weld, positions.len())?;
-        let auto_closed = !half_edges.is_empty() && {
-            let mut closed = true;
-            let mut i = 0;
-            while i < half_edges.len() {
-                let j = group_end(&half_edges, i);
-                if (j - i) % 2 != 0 {
-                    closed = false;
-                    break;
-                }
-                i = j;
-            }
-            closed
-        };
+        let auto_closed = !half_edges.is_empty()
+            && half_edges
+                .edges()
+                .all(|(_, _, sharing)| sharing.len() % 2 == 0);
 
         let (triangle_faces, face_count) = match desc.face_ids {
             Some(ids) => {
@@ -161,11 +145,45 @@ impl Topology {
     }
 }
 
+/// The undirected welded edges of a mesh with the triangles on each, grouped by their smaller
+/// end: edge `(lo, hi)` of triangle `t` is stored as `[hi, t]` among the entries of `lo`, so an
+/// entry takes 8 bytes instead of 16 with the whole key (a million triangles have three
+/// million entries).
+struct HalfEdges {
+    /// The entries of vertex `lo` are `entries[start[lo] .. start[lo + 1]]`, sorted.
+    start: Vec<u32>,
+    entries: Vec<[u32; 2]>,
+}
+
+impl HalfEdges {
+    fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+
+    /// Each edge once, ordered by its ends, with the entries `[hi, triangle]` of the
+    /// triangles that have it (in triangle order).
+    fn edges(&self) -> impl Iterator<Item = (u32, u32, &[[u32; 2]])> {
+        self.start
+            .windows(2)
+            .enumerate()
+            .flat_map(move |(lo, range)| {
+                let mut rest = &self.entries[range[0] as usize..range[1] as usize];
+                std::iter::from_fn(move || {
+                    let hi = rest.first()?[0];
+                    let n = rest.iter().take_while(|e| e[0] == hi).count();
+                    let (sharing, tail) = rest.split_at(n);
+                    rest = tail;
+                    Some((lo as u32, hi, sharing))
+                })
+            })
+    }
+}
+
 fn sorted_half_edges(
     triangles: &[[u32; 3]],
     weld: &[u32],
     vertex_count: usize,
-) -> Result<Vec<(u64, u32)>> {
+) -> Result<HalfEdges> {
     let distinct = |w: &[u32; 3]| w[0] != w[1] && w[1] != w[2] && w[2] != w[0];
     let welded = |t: &[u32; 3]| {
         [
@@ -187,11 +205,11 @@ fn sorted_half_edges(
         start[v + 1] += start[v];
     }
     let total = start[vertex_count] as usize;
-    let mut half_edges: Vec<(u64, u32)> = Vec::new();
-    half_edges
+    let mut entries: Vec<[u32; 2]> = Vec::new();
+    entries
         .try_reserve_exact(total)
         .map_err(|_| Error::new(ErrorKind::OutOfMemory, "add_mesh: edge table"))?;
-    half_edges.resize(total, (0, 0));
+    entries.resize(total, [0, 0]);
     let mut cursor = start.clone();
     for (t, tri) in triangles.iter().enumerate() {
         let w = welded(tri);
@@ -201,24 +219,14 @@ fn sorted_half_edges(
         for k in 0..3 {
             let (a, b) = (w[k], w[(k + 1) % 3]);
             let lo = a.min(b);
-            half_edges[cursor[lo as usize] as usize] =
-                (((lo as u64) << 32) | a.max(b) as u64, t as u32);
+            entries[cursor[lo as usize] as usize] = [a.max(b), t as u32];
             cursor[lo as usize] += 1;
         }
     }
     for v in 0..vertex_count {
-        half_edges[start[v] as usize..start[v + 1] as usize].sort_unstable();
+        entries[start[v] as usize..start[v + 1] as usize].sort_unstable();
     }
-    Ok(half_edges)
-}
-
-fn group_end(sorted: &[(u64, u32)], start: usize) -> usize {
-    let key = sorted[start].0;
-    let mut j = start + 1;
-    while j < sorted.len() && sorted[j].0 == key {
-        j += 1;
-    }
-    j
+    Ok(HalfEdges { start, entries })
 }
 
 /// Maps every position index to the smallest index with bit-identical coordinates, so that
@@ -269,37 +277,42 @@ fn weld_identical_positions(positions: &[Vec3]) -> Vec<u32> {
     weld
 }
 
-fn triangle_normal(positions: &[Vec3], t: &[u32; 3]) -> DVec3 {
-    let a = positions[t[0] as usize].as_dvec3();
-    let b = positions[t[1] as usize].as_dvec3();
-    let c = positions[t[2] as usize].as_dvec3();
-    (b - a).cross(c - a).normalize_or_zero()
-}
-
-/// Zero area by indices (after welding) or by coordinates, relative to the longest edge.
-pub(crate) fn is_degenerate_area(a: DVec3, b: DVec3, c: DVec3) -> bool {
-    let cross = (b - a).cross(c - a).length();
-    let longest = (b - a)
-        .length_squared()
-        .max((c - b).length_squared())
-        .max((a - c).length_squared());
-    !(cross > longest * 1e-10)
-}
-
-fn is_degenerate(positions: &[Vec3], weld: &[u32], t: &[u32; 3]) -> bool {
-    let w = [
-        weld[t[0] as usize],
-        weld[t[1] as usize],
-        weld[t[2] as usize],
-    ];
-    if w[0] == w[1] || w[1] == w[2] || w[2] == w[0] {
-        return true;
+/// Per triangle: whether it has zero area (two corners welded together, or a cross product of
+/// its edges at most 1e-10 of its longest edge squared), and its unit normal (zero when it has
+/// none), from one cross product.
+fn degeneracy_and_normals(
+    positions: &[Vec3],
+    weld: &[u32],
+    triangles: &[[u32; 3]],
+) -> (Vec<bool>, Vec<DVec3>) {
+    let mut degenerate = Vec::with_capacity(triangles.len());
+    let mut normals = Vec::with_capacity(triangles.len());
+    for t in triangles {
+        let a = positions[t[0] as usize].as_dvec3();
+        let b = positions[t[1] as usize].as_dvec3();
+        let c = positions[t[2] as usize].as_dvec3();
+        let cross = (b - a).cross(c - a);
+        let length = cross.length();
+        let w = [
+            weld[t[0] as usize],
+            weld[t[1] as usize],
+            weld[t[2] as usize],
+        ];
+        let welded_corners = w[0] == w[1] || w[1] == w[2] || w[2] == w[0];
+        let longest = (b - a)
+            .length_squared()
+            .max((c - b).length_squared())
+            .max((a - c).length_squared());
+        degenerate.push(welded_corners || !(length > longest * 1e-10));
+        // What `normalize_or_zero` computes, with the length already at hand.
+        let recip = 1.0 / length;
+        normals.push(if recip.is_finite() && recip > 0.0 {
+            cross * recip
+        } else {
+            DVec3::ZERO
+        });
     }
-    is_degenerate_area(
-        positions[t[0] as usize].as_dvec3(),
-        positions[t[1] as usize].as_dvec3(),
-        positions[t[2] as usize].as_dvec3(),
-    )
+    (degenerate, normals)
 }
 
 /// Groups coplanar neighbours into faces by region growing from a seed triangle; every member
@@ -308,17 +321,14 @@ fn derive_faces(
     triangles: &[[u32; 3]],
     degenerate: &[bool],
     normals: &[DVec3],
-    half_edges: &[(u64, u32)],
+    half_edges: &HalfEdges,
     coplanar_angle_degrees: f64,
 ) -> (Vec<u32>, usize) {
     let n = triangles.len();
     let mut neighbours = vec![[NONE; 3]; n];
     let mut fill = vec![0u8; n];
-    let mut i = 0;
-    while i < half_edges.len() {
-        let j = group_end(half_edges, i);
-        if j - i == 2 {
-            let (t0, t1) = (half_edges[i].1, half_edges[i + 1].1);
+    for (_, _, sharing) in half_edges.edges() {
+        if let [[_, t0], [_, t1]] = *sharing {
             if !degenerate[t0 as usize] && !degenerate[t1 as usize] {
                 for (a, b) in [(t0, t1), (t1, t0)] {
                     let slot = &mut fill[a as usize];
@@ -329,7 +339,6 @@ fn derive_faces(
                 }
             }
         }
-        i = j;
     }
     let cos_tol = coplanar_angle_degrees.to_radians().cos();
     let mut faces = vec![NONE; n];
@@ -364,7 +373,7 @@ fn derive_faces(
 /// Welded segments that are feature edges: boundaries, non-manifold edges, edges between
 /// different explicit faces, and edges with a dihedral angle above the feature angle.
 fn feature_segments(
-    half_edges: &[(u64, u32)],
+    half_edges: &HalfEdges,
     degenerate: &[bool],
     normals: &[DVec3],
     faces: &[u32],
@@ -372,13 +381,10 @@ fn feature_segments(
     cos_feature: f64,
 ) -> Vec<(u32, u32)> {
     let mut segments = Vec::new();
-    let mut i = 0;
-    while i < half_edges.len() {
-        let j = group_end(half_edges, i);
-        let key = half_edges[i].0;
-        let mut live = half_edges[i..j]
+    for (lo, hi, sharing) in half_edges.edges() {
+        let mut live = sharing
             .iter()
-            .map(|e| e.1)
+            .map(|e| e[1])
             .filter(|&t| !degenerate[t as usize]);
         let (first, second, more) = (live.next(), live.next(), live.next().is_some());
         let feature = match (first, second, more) {
@@ -391,9 +397,8 @@ fn feature_segments(
             _ => true,
         };
         if feature {
-            segments.push(((key >> 32) as u32, key as u32));
+            segments.push((lo, hi));
         }
-        i = j;
     }
     segments
 }
