@@ -147,10 +147,17 @@ pub(crate) struct EntityTrees {
     pub vertex_points: Vec<u32>,
 }
 
-/// Build preset for mesh trees: obvhs's `fast_build` (PLOC with a short search and a light
-/// reinsertion pass), converted to the 8-wide layout with up to 3 primitives per leaf.
+/// Build preset for mesh trees: obvhs's `fast_build` (PLOC and a light reinsertion pass)
+/// with PLOC's search over the 2 nearest neighbours in Morton order instead of 6, converted to
+/// the 8-wide layout with up to 3 primitives per leaf. Mesh triangles in Morton order are
+/// already good merge partners: against the search over 6, a million-triangle torus builds in
+/// 4 % less time with queries within 1 % (nearest face −0.2 %, rays +0.9 % instructions), and
+/// the CAD plate's queries take 5–6 % fewer instructions. A search over 14 was worse on both.
 fn mesh_build_params() -> BvhBuildParams {
-    BvhBuildParams::fast_build()
+    BvhBuildParams {
+        ploc_search_distance: obvhs::ploc::PlocSearchDistance::VeryLow,
+        ..BvhBuildParams::fast_build()
+    }
 }
 
 fn aabb_of(points: &[Vec3]) -> Aabb {
