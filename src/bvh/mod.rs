@@ -140,6 +140,9 @@ pub(crate) struct EntityTrees {
     pub face_corners: Vec<[u32; 3]>,
     /// Input triangle index of each leaf slot.
     pub face_triangles: Vec<u32>,
+    /// Face id of each leaf slot's triangle: read with the triangle index from the same slot,
+    /// not through it (two independent loads instead of two dependent cache misses per hit).
+    pub face_elements: Vec<u32>,
     pub edges: WideTree,
     pub edge_segments: Vec<SegmentRef>,
     pub vertices: WideTree,
@@ -200,6 +203,10 @@ impl EntityTrees {
             .iter()
             .map(|&t| triangles[t as usize])
             .collect();
+        let face_elements: Vec<u32> = face_triangles
+            .iter()
+            .map(|&t| topology.triangle_faces[t as usize])
+            .collect();
 
         let mut segments = Vec::new();
         for e in 0..topology.edge_count() {
@@ -235,6 +242,7 @@ impl EntityTrees {
             faces,
             face_corners,
             face_triangles,
+            face_elements,
             edges,
             edge_segments,
             vertices,
@@ -255,6 +263,7 @@ impl EntityTrees {
             + self.vertices.memory_bytes()
             + self.face_corners.capacity() * 12
             + self.face_triangles.capacity() * 4
+            + self.face_elements.capacity() * 4
             + self.edge_segments.capacity() * std::mem::size_of::<SegmentRef>()
             + self.vertex_points.capacity() * 4
     }

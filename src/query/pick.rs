@@ -619,7 +619,7 @@ impl ObjectFrame<'_> {
             return None;
         }
         let triangle = mesh.trees.face_triangles[i];
-        let face = mesh.topology.triangle_faces[triangle as usize];
+        let face = mesh.trees.face_elements[i];
         Some(hit_at(
             self.instance,
             EntityKind::Face,
@@ -997,7 +997,7 @@ pub(crate) fn interior_hit(
     );
     let (distance, i, q) = best?;
     let triangle = trees.face_triangles[i];
-    let face = instance.mesh.topology.triangle_faces[triangle as usize];
+    let face = trees.face_elements[i];
     let mut hit = hit_at(
         instance,
         EntityKind::Interior,

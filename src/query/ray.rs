@@ -233,7 +233,7 @@ fn surface_hit_as_face(snapshot: &Snapshot, hit: &SurfaceHit, position: DVec3) -
         object: instance.id,
         user_data: instance.user_data,
         mesh: instance.mesh_id,
-        element: instance.mesh.topology.triangle_faces[triangle as usize],
+        element: trees.face_elements[hit.primitive as usize],
         triangle,
         point: position,
         normal: (instance.from_world.matrix3.transpose() * n_local).normalize_or_zero(),

@@ -533,16 +533,15 @@ fn arc_span(
 /// Centroids of planar faces: area-weighted, with the nearest triangle of the face.
 fn face_centroids(mesh: &Mesh) -> Vec<FaceInfo> {
     let trees = &mesh.trees;
-    let faces_of = &mesh.topology.triangle_faces;
+    let face_of = |s: u32| trees.face_elements[s as usize];
     let mut order: Vec<u32> = (0..trees.face_corners.len() as u32).collect();
-    order.sort_unstable_by_key(|&s| (faces_of[trees.face_triangles[s as usize] as usize], s));
+    order.sort_unstable_by_key(|&s| (face_of(s), s));
     let mut out = Vec::new();
     let mut i = 0;
     while i < order.len() {
-        let face = faces_of[trees.face_triangles[order[i] as usize] as usize];
+        let face = face_of(order[i]);
         let mut j = i;
-        while j < order.len() && faces_of[trees.face_triangles[order[j] as usize] as usize] == face
-        {
+        while j < order.len() && face_of(order[j]) == face {
             j += 1;
         }
         let group = &order[i..j];

@@ -549,7 +549,7 @@ pub(super) fn gather_triangle(
     let mesh = &object.instance.mesh;
     let trees = &mesh.trees;
     let triangle = trees.face_triangles[i];
-    let face = mesh.topology.triangle_faces[triangle as usize];
+    let face = trees.face_elements[i];
     let corners = trees.face_corners[i].map(|k| object.vertex(k));
     gather_corners(obj, triangle, face, corners, r, out);
 }

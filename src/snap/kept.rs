@@ -376,7 +376,7 @@ fn build_ball(
                     let triangle = trees.face_triangles[i];
                     kept.triangles.push(KeptTriangle {
                         triangle,
-                        face: mesh.topology.triangle_faces[triangle as usize],
+                        face: trees.face_elements[i],
                         corners: c.map(|k| mesh.positions[k as usize].as_dvec3()),
                     });
                 }
