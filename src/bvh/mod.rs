@@ -910,6 +910,13 @@ fn walk_binary<B, L>(
     if root_bound == f64::INFINITY || root_bound > *best {
         return;
     }
+    // A tree of one leaf (a scene of one object) needs no stack, and zeroing one costs more
+    // than the rest of the walk.
+    if root.is_leaf() {
+        counters.exact_tests += root.prim_count as u64;
+        leaf(root.first_index as usize, root.prim_count as usize, best);
+        return;
+    }
     let mut stack = TraversalStack::new();
     stack.push((0, root_bound));
     while let Some((index, node_bound)) = stack.pop() {
@@ -1006,6 +1013,19 @@ pub(crate) fn outward_f32_box(min: DVec3, max: DVec3) -> Aabb {
 }
 
 /// `v` rounded down to `f32` componentwise (every component at most the `f64` one).
+/// An `f32` box containing the `f64` box `[min, max]`, without branches: rounding to nearest
+/// is off by at most half an ulp, and `|v|·2⁻²²` is at least two ulps of `v` (one of the next
+/// binade up), so each bound moves past the exact value; `f32::MIN_POSITIVE` covers zero and
+/// values too small for the relative step. At most about four ulps looser than
+/// [`outward_f32_box`], whose per-coordinate branches mispredict on query positions.
+#[inline]
+pub(crate) fn outward_f32_box_fast(min: DVec3, max: DVec3) -> (Vec3A, Vec3A) {
+    const STEP: f32 = 1.0 / (1u32 << 22) as f32;
+    let tiny = Vec3A::splat(f32::MIN_POSITIVE);
+    let (lo, hi) = (min.as_vec3a(), max.as_vec3a());
+    (lo - lo.abs() * STEP - tiny, hi + hi.abs() * STEP + tiny)
+}
+
 pub(crate) fn f32_down(v: DVec3) -> Vec3A {
     Vec3A::new(f32_at_most(v.x), f32_at_most(v.y), f32_at_most(v.z))
 }
@@ -1112,6 +1132,55 @@ mod tests {
         assert!((b.min.x as f64) <= min.x && (b.max.x as f64) >= max.x);
         assert!((b.min.y as f64) <= min.y && (b.max.y as f64) >= max.y);
         assert!((b.min.z as f64) <= min.z && (b.max.z as f64) >= max.z);
+    }
+
+    #[test]
+    fn branch_free_outward_rounding_contains_the_f64_box_and_stays_tight() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        // Powers of two and their neighbours (binade edges), zeros, subnormals, the f32
+        // limits, and random values over many magnitudes, of both signs.
+        let mut values = vec![0.0, -0.0, 1e-45, -1e-45, 1e-39, -1e-39, 3.4e38, -3.4e38];
+        for k in -130..128 {
+            let p = 2f64.powi(k);
+            for v in [
+                p,
+                p * (1.0 + 1e-9),
+                p * (1.0 - 1e-9),
+                p * (1.0 + 2f64.powi(-24)),
+            ] {
+                values.extend([v, -v]);
+            }
+        }
+        for _ in 0..20_000 {
+            let mantissa = (next() >> 11) as f64 / (1u64 << 53) as f64;
+            let exponent = (next() % 80) as i32 - 40;
+            let sign = if next() & 1 == 0 { 1.0 } else { -1.0 };
+            values.push(sign * mantissa * 2f64.powi(exponent));
+        }
+        for &v in &values {
+            let point = DVec3::splat(v);
+            let (lo, hi) = outward_f32_box_fast(point, point);
+            assert!(
+                (lo.x as f64) <= v && v <= hi.x as f64,
+                "{v:e}: [{}, {}]",
+                lo.x,
+                hi.x
+            );
+            // Within a few ulps (relative) or of the smallest normal (absolute).
+            let loose = 8.0 * f32::EPSILON as f64 * v.abs() + 4.0 * f32::MIN_POSITIVE as f64;
+            if v.abs() < 3e38 {
+                assert!(
+                    v - lo.x as f64 <= loose && hi.x as f64 - v <= loose,
+                    "{v:e}"
+                );
+            }
+        }
     }
 
     #[test]

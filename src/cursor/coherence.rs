@@ -650,7 +650,7 @@ impl Coherence {
             })
         });
         if let Some(candidate) = found {
-            return Ok(Some(finish(snapshot, &frame, candidate)));
+            return Ok(Some(finish(snapshot, candidate)));
         }
         if request.filter.contains(EntityKind::Interior) {
             // The set of objects containing the cursor only changes when it crosses a surface.

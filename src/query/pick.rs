@@ -215,10 +215,11 @@ impl<'a> ObjectFrame<'a> {
         let slack = 1e-6 * (p.abs().max_element() + mesh_extent.max(0.0))
             + self.slack as f32
             + f32::MIN_POSITIVE;
+        let (lo, hi) = crate::bvh::outward_f32_box_fast(self.local_min, self.local_max);
         crate::bvh::RegionQuery {
             p,
-            lo: f32_down(self.local_min),
-            hi: f32_up(self.local_max),
+            lo,
+            hi,
             slack,
             scale_sq: (self.scale_sq as f32) * (1.0 - 1e-6),
         }
@@ -248,13 +249,18 @@ impl<'a> ObjectFrame<'a> {
     }
 
     pub(crate) fn world_normal(&self, triangle_slot: usize) -> DVec3 {
-        let mesh = &self.instance.mesh;
-        let c = mesh.trees.face_corners[triangle_slot];
-        let p = |i: u32| mesh.positions[i as usize].as_dvec3();
-        let n_local = (p(c[1]) - p(c[0])).cross(p(c[2]) - p(c[0]));
-        // Normals transform by the inverse transpose, which keeps "outward" under mirrors.
-        (self.instance.from_world.matrix3.transpose() * n_local).normalize_or_zero()
+        face_world_normal(self.instance, triangle_slot)
     }
+}
+
+/// Unit world normal of the triangle in leaf slot `triangle_slot` of an object's face tree.
+fn face_world_normal(instance: &ObjectInstance, triangle_slot: usize) -> DVec3 {
+    let mesh = &instance.mesh;
+    let c = mesh.trees.face_corners[triangle_slot];
+    let p = |i: u32| mesh.positions[i as usize].as_dvec3();
+    let n_local = (p(c[1]) - p(c[0])).cross(p(c[2]) - p(c[0]));
+    // Normals transform by the inverse transpose, which keeps "outward" under mirrors.
+    (instance.from_world.matrix3.transpose() * n_local).normalize_or_zero()
 }
 
 /// A candidate during traversal: enough to rank it and to build the hit afterwards.
@@ -645,13 +651,13 @@ pub(crate) fn kind_passes(request: &PickRequest) -> ([EntityKind; 3], usize, boo
     (kinds, n, request.priority == Priority::Topology)
 }
 
-pub(crate) fn finish(snapshot: &Snapshot, frame: &QueryFrame, candidate: Candidate) -> Hit {
+pub(crate) fn finish(snapshot: &Snapshot, candidate: Candidate) -> Hit {
     let mut hit = candidate.hit;
     if hit.kind == EntityKind::Face {
         let instance = snapshot
             .slot(candidate.slot)
             .expect("candidate slots are live");
-        hit.normal = ObjectFrame::new(instance, frame).world_normal(candidate.primitive as usize);
+        hit.normal = face_world_normal(instance, candidate.primitive as usize);
     }
     hit
 }
@@ -751,7 +757,7 @@ pub(crate) fn pick_near_face<'s>(
         )
     };
     if let Some(candidate) = found {
-        return Ok(Some(finish(snapshot, &frame, candidate)));
+        return Ok(Some(finish(snapshot, candidate)));
     }
     if request.filter.contains(EntityKind::Interior) {
         let mut inside = Vec::new();
