@@ -420,7 +420,13 @@ fn chain_polylines(
     let mut verts: Vec<u32> = segments.iter().flat_map(|&(a, b)| [a, b]).collect();
     verts.sort_unstable();
     verts.dedup();
-    let slot = |v: u32| verts.binary_search(&v).unwrap_or(0);
+    // Slot of each endpoint by direct lookup: a binary search over the endpoints per step cost
+    // more than the rest of the chaining on meshes with many feature edges.
+    let mut slots = vec![u32::MAX; positions.len()];
+    for (k, &v) in verts.iter().enumerate() {
+        slots[v as usize] = k as u32;
+    }
+    let slot = |v: u32| slots[v as usize] as usize;
     let mut start = vec![0u32; verts.len() + 1];
     for &(a, b) in segments {
         start[slot(a) + 1] += 1;
