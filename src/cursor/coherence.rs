@@ -458,6 +458,10 @@ impl Coherence {
     /// `moved` is the distance from the last pick's position: a vertex winner lay within the
     /// last region, so a step longer than the region's diameter puts it out of reach and it
     /// is not evaluated (an edge or a face may reach across, so theirs is).
+    ///
+    /// The two cheap refusals (after a jump; a winner of another kind, for two of the three
+    /// kinds of every pick) are inlined into the pick; the evaluation is not.
+    #[inline]
     fn warm_start<'s>(
         &self,
         snapshot: &'s Snapshot,
@@ -471,6 +475,19 @@ impl Coherence {
             return None;
         }
         let winner = self.winner.filter(|w| w.kind == kind)?;
+        self.warm_start_from(snapshot, frame, winner, moved, frames)
+    }
+
+    #[inline(never)]
+    fn warm_start_from<'s>(
+        &self,
+        snapshot: &'s Snapshot,
+        frame: &QueryFrame,
+        winner: Winner,
+        moved: f64,
+        frames: &mut FrameCache<'s>,
+    ) -> Option<Candidate> {
+        let kind = winner.kind;
         let request = self.request?;
         if winner.kind == EntityKind::Vertex && moved > 2.0 * circumradius(&request) * (1.0 + 1e-9)
         {
