@@ -2,7 +2,7 @@
 
 use std::cmp::Ordering;
 
-use glam::{DAffine3, DMat3, DVec3};
+use glam::{DAffine3, DMat3, DQuat, DVec3};
 
 use super::{
     EntityFilter, EntityKind, Hit, NO_INDEX, PickRequest, Priority, RegionShape, check_position,
@@ -42,6 +42,8 @@ impl QueryFrame {
     pub(crate) fn new(request: &PickRequest, position: DVec3) -> Self {
         let h = request.pick_distance;
         let rotation = match request.shape {
+            // The default, unrotated cube: the identity without normalizing and expanding it.
+            RegionShape::Cube if request.orientation == DQuat::IDENTITY => DMat3::IDENTITY,
             RegionShape::Cube => DMat3::from_quat(request.orientation.normalize()),
             RegionShape::Sphere => DMat3::IDENTITY,
         };
@@ -356,7 +358,9 @@ pub(crate) fn candidate_objects(
             }
         },
     );
-    objects.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    if objects.len() > 1 {
+        objects.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    }
 }
 
 /// Object frames of one pick, kept across the per-kind searches of topology priority (each
