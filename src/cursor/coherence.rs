@@ -478,6 +478,8 @@ impl Coherence {
         self.warm_start_from(snapshot, frame, winner, moved, frames)
     }
 
+    /// The evaluation behind [`Coherence::warm_start`]: `winner` (of the searched kind)
+    /// evaluated at the frame, if it is still reachable, live and visible.
     #[inline(never)]
     fn warm_start_from<'s>(
         &self,

@@ -1,6 +1,6 @@
 //! The pick procedure: requests, hit records and the one ranking function.
 //!
-//! * [`pick`]: the paper's procedure around a world-space point (a 3D cursor);
+//! * [`pick()`]: the paper's procedure around a world-space point (a 3D cursor);
 //! * [`pick_all`]: every candidate in ranking order (for UIs that cycle through overlaps);
 //! * [`pick_ray`]: desktop mode, the cube placed where a camera ray first meets a surface.
 //!

@@ -404,9 +404,10 @@ impl<'s> FrameCache<'s> {
     }
 }
 
-/// [`best_of_kinds`] starting from a known candidate (a warm start: its distance prunes the
-/// search from the first node on). `start` must be a genuine candidate at this position: the
-/// result is the best of it and everything the search finds.
+/// The best candidate of `kinds` among the candidate objects (in `scratch.objects`), starting
+/// from a known candidate (a warm start: its distance prunes the search from the first node
+/// on). `start` must be a genuine candidate at this position: the result is the best of it and
+/// everything the search finds.
 pub(crate) fn best_of_kinds_from<'s>(
     snapshot: &'s Snapshot,
     request: &PickRequest,
