@@ -785,7 +785,10 @@ impl WideTree {
         // through the stack.
         let mut next = Some((0, 0, root_bound));
         let mut children: [(f32, u32, u32); 8] = [(0.0, 0, 0); 8];
-        while let Some((id, count, entry_bound)) = next.take().or_else(|| stack.pop()) {
+        while let Some((id, count, entry_bound)) = next
+            .take()
+            .or_else(|| stack.pop().map(|(id, count, b)| (id, count, f64::from(b))))
+        {
             if entry_bound > *best {
                 continue;
             }
@@ -825,7 +828,7 @@ impl WideTree {
             }
             if let Some((&(b, id, count), farther)) = children[..n].split_last() {
                 for &(b, id, count) in farther {
-                    stack.push((id, count, f64::from(b)));
+                    stack.push((id, count, b));
                 }
                 next = Some((id, count, f64::from(b)));
             }
@@ -848,10 +851,12 @@ fn f32_at_most(x: f64) -> f32 {
 }
 
 /// The wide traversal's stack: inline for the usual depth, spilling to the heap beyond it.
+/// Bounds are the children's `f32` bounds as computed: 12-byte entries, so the inline array
+/// that every walk zeroes is three quarters of what `f64` bounds would make it.
 struct WideStack {
-    inline: [(u32, u32, f64); 64],
+    inline: [(u32, u32, f32); 64],
     len: usize,
-    spill: Vec<(u32, u32, f64)>,
+    spill: Vec<(u32, u32, f32)>,
 }
 
 impl WideStack {
@@ -865,7 +870,7 @@ impl WideStack {
     }
 
     #[inline]
-    fn push(&mut self, item: (u32, u32, f64)) {
+    fn push(&mut self, item: (u32, u32, f32)) {
         if self.len < self.inline.len() {
             self.inline[self.len] = item;
             self.len += 1;
@@ -875,7 +880,7 @@ impl WideStack {
     }
 
     #[inline]
-    fn pop(&mut self) -> Option<(u32, u32, f64)> {
+    fn pop(&mut self) -> Option<(u32, u32, f32)> {
         if let Some(item) = self.spill.pop() {
             return Some(item);
         }
@@ -1181,6 +1186,27 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn wide_stack_is_last_in_first_out_across_its_spill() {
+        let mut stack = WideStack::new();
+        let mut expected = Vec::new();
+        // Past the inline capacity, back below it, and past it again.
+        for round in 0..3u32 {
+            for k in 0..(50 + 40 * round) {
+                let item = (round * 1000 + k, k % 4, k as f32 * 0.5);
+                stack.push(item);
+                expected.push(item);
+            }
+            for _ in 0..(20 + 10 * round) {
+                assert_eq!(stack.pop(), expected.pop());
+            }
+        }
+        while let Some(item) = expected.pop() {
+            assert_eq!(stack.pop(), Some(item));
+        }
+        assert_eq!(stack.pop(), None);
     }
 
     #[test]

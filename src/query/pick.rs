@@ -131,6 +131,7 @@ pub(crate) struct ObjectFrame<'a> {
 }
 
 impl<'a> ObjectFrame<'a> {
+    #[inline(always)]
     pub(crate) fn new(instance: &'a ObjectInstance, frame: &QueryFrame) -> Self {
         let to_query = if frame.axis_aligned {
             DAffine3 {
