@@ -146,6 +146,15 @@ const INSIDE_UNKEPT: u64 = u64::MAX;
 /// A step longer than this many recent steps is a jump (a teleport, a new hand position).
 const JUMP_STEPS: f64 = 8.0;
 
+/// A zone ends its kind's back-off only when it saved this many times the work its
+/// measurement counted. The counted work (node and exact tests) leaves out what every cached
+/// pick pays besides: the scan of the list, its box tests, the warm start and the cursor's
+/// step bookkeeping; with a factor of 1, zones that barely broke even by the count kept being
+/// measured and made the dense cursor paths slower than fresh picks (10k and 100k torus
+/// paths 11–15 % slower, 2–6 % with this factor; haptic and hover streams, where zones save
+/// many times their cost, are unchanged).
+const ZONE_PAYBACK: f64 = 2.0;
+
 /// Longest back-off, in skipped measurements.
 const MAX_BACKOFF: u32 = 256;
 
@@ -344,7 +353,7 @@ impl Coherence {
         let zone = &mut self.zones[index];
         if zone.live {
             zone.live = false;
-            if self.zone_saved[index] > zone.cost {
+            if self.zone_saved[index] > ZONE_PAYBACK * zone.cost {
                 self.backoff_len[index] = 0;
             } else {
                 self.back_off(index);
