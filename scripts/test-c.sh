@@ -123,7 +123,10 @@ fi
 # ---------------------------------------------------------------- conformance tests
 WARN="-Wall -Wextra -Werror -pedantic"
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-VALGRIND="valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect"
+# --fair-sched=yes hands valgrind's one running thread over in turn: without it the threads
+# test's pickers, which loop on picks until the editing thread has made its commits, starved
+# that thread and the run took 10 minutes instead of 2 seconds on some machines.
+VALGRIND="valgrind --fair-sched=yes --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
