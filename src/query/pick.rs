@@ -8,7 +8,7 @@ use super::{
     EntityFilter, EntityKind, Hit, NO_INDEX, PickRequest, Priority, RegionShape, check_position,
     compare_hits,
 };
-use crate::bvh::{TraversalCounters, boxes_overlap, f32_down, f32_up, ray_box_entry, traverse};
+use crate::bvh::{RayQuery, TraversalCounters, boxes_overlap, f32_down, f32_up, traverse};
 use crate::error::Result;
 use crate::geom;
 use crate::scene::{ObjectInstance, Snapshot};
@@ -886,7 +886,10 @@ pub(crate) fn inside_directions() -> [DVec3; 3] {
     INSIDE_DIRECTIONS
 }
 
-/// Whether the local point is inside the closed mesh: majority of three ray parities.
+/// Whether the local point is inside the closed mesh: majority of three ray parities. The
+/// third ray is cast only when the first two disagree (it cannot change a majority they
+/// already hold). Every crossing counts, so the walk is never pruned: its conservative `f32`
+/// box tests only decide which triangles get the exact test, never a parity.
 pub(crate) fn is_inside(object: &ObjectFrame<'_>, counters: &mut TraversalCounters) -> bool {
     let mesh = &object.instance.mesh;
     if !mesh.closed {
@@ -899,23 +902,26 @@ pub(crate) fn is_inside(object: &ObjectFrame<'_>, counters: &mut TraversalCounte
     }
     let trees = &mesh.trees;
     let origin = object.local_position;
+    let extent = mesh
+        .bounds
+        .min
+        .abs()
+        .max(mesh.bounds.max.abs())
+        .max_element() as f64;
     let mut votes = 0;
-    for dir in INSIDE_DIRECTIONS {
-        let inv = dir.recip();
+    for (cast, dir) in INSIDE_DIRECTIONS.into_iter().enumerate() {
+        if cast == 2 && votes != 1 {
+            break; // the first two agree
+        }
         let Some(sheared) = geom::ShearedRay::new(origin, dir) else {
             continue;
         };
+        let query = RayQuery::new(origin, dir, f64::INFINITY, extent);
         let mut crossings = 0u32;
         let mut unbounded = f64::INFINITY;
-        traverse(
-            &trees.faces,
-            &mut unbounded,
-            counters,
-            |lo, hi| {
-                let t = ray_box_entry(origin, inv, f64::INFINITY, lo, hi);
-                if t.is_finite() { 0.0 } else { f64::INFINITY }
-            },
-            |first, count, _| {
+        trees
+            .faces
+            .walk_ray(&query, &mut unbounded, counters, |first, count, _| {
                 for i in first..first + count {
                     let c = trees.face_corners[i];
                     let p = |k: u32| mesh.positions[k as usize].as_dvec3();
@@ -925,8 +931,7 @@ pub(crate) fn is_inside(object: &ObjectFrame<'_>, counters: &mut TraversalCounte
                         }
                     }
                 }
-            },
-        );
+            });
         votes += crossings % 2;
     }
     votes >= 2
