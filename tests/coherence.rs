@@ -7,7 +7,8 @@ mod common;
 use common::*;
 use glam::{DAffine3, DVec3};
 use pickcube::{
-    Cursor, CursorOptions, EntityKind, Hit, MeshDesc, PickRequest, Positions, Ray, Scene, oracle,
+    Cursor, CursorOptions, EntityFilter, EntityKind, Hit, MeshDesc, PickRequest, Positions, Ray,
+    Scene, oracle,
 };
 use proptest::prelude::{ProptestConfig, any, proptest};
 
@@ -310,6 +311,43 @@ fn a_sustained_speed_up_stops_counting_as_jumps() {
     assert!(
         hits_when_fast > 100,
         "{hits_when_fast} cache hits in the last 150 picks"
+    );
+}
+
+/// A cursor placed at random positions (clicks around a model, far more than the region apart)
+/// gets fresh picks: it measures no zones and evaluates no previous winners, however long it
+/// keeps jumping, so it does the exact computations of an uncached cursor plus those of the
+/// one zone measured after its first pick. (Faces only: the sheet's few corners would
+/// otherwise stay answered, cheaply, from the vertex zone of that first pick.)
+#[test]
+fn random_clicks_cost_what_fresh_picks_cost() {
+    let snapshot = wavy_sheet();
+    let request = PickRequest {
+        pick_distance: 0.005,
+        filter: EntityFilter::FACE,
+        ..PickRequest::default()
+    };
+    let mut cached = Cursor::new(request).unwrap();
+    let mut fresh = uncached(request);
+    let mut rng = Rng::new(7);
+    for step in 0..300 {
+        // Alternate halves of the sheet: every step is at least 0.2 long (the region's
+        // circumradius is 0.0087).
+        let x0 = if step % 2 == 0 { 0.0 } else { 0.6 };
+        let (x, y) = (x0 + rng.range(0.0, 0.4), rng.range(0.0, 1.0));
+        let p = DVec3::new(x, y, wave_height(x, y) + rng.range(-0.003, 0.003));
+        assert_eq!(
+            cached.pick(&snapshot, p).unwrap(),
+            fresh.pick(&snapshot, p).unwrap(),
+            "step {step}"
+        );
+    }
+    let (c, f) = (cached.stats(), fresh.stats());
+    // One measurement lists a few dozen faces at most; a cursor still measuring and warm
+    // starting after each step would add several per pick (over 250 here).
+    assert!(
+        c.exact_computations <= f.exact_computations + 64,
+        "cached {c:?} vs fresh {f:?}"
     );
 }
 

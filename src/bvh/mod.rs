@@ -963,7 +963,10 @@ fn walk_binary<B, L>(
 /// Whether two boxes overlap (touching counts).
 #[inline]
 pub(crate) fn boxes_overlap(a_min: DVec3, a_max: DVec3, b_min: DVec3, b_max: DVec3) -> bool {
-    a_min.cmple(b_max).all() && b_min.cmple(a_max).all()
+    // One mask of all six comparisons and one branch on it: `all() && all()` branches per
+    // axis, and in the zone scans and object culls, where the outcome has no pattern, those
+    // branches mispredicted about as often as they went either way.
+    (a_min.cmple(b_max) & b_min.cmple(a_max)).bitmask() == 0b111
 }
 
 /// Whether the whole line `origin + t·dir` (`t` of any sign; `inv_dir` = `1 / dir`) meets a

@@ -60,7 +60,7 @@ const CAP_MIN: f64 = 8.0;
 /// Primitives listed per neutral zone. More make a zone last longer among dense features but
 /// cost more to measure and to scan; among sparse ones (CAD edges and corners, feature lines of
 /// a scan) a handful covers several pick distances.
-pub(crate) const ZONE_PRIMITIVES: usize = 16;
+pub(crate) const ZONE_PRIMITIVES: usize = 8;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct NearbyObject {
@@ -145,6 +145,14 @@ const INSIDE_UNKEPT: u64 = u64::MAX;
 
 /// A step longer than this many recent steps is a jump (a teleport, a new hand position).
 const JUMP_STEPS: f64 = 8.0;
+
+/// A step longer than this many region circumradii is a jump whatever the recent steps were:
+/// the regions before and after are far apart, so the previous winner is out of reach unless
+/// it is huge and a zone measured here would have to outlast such steps. Without this, a
+/// cursor placed at random positions (clicks around a model) is soon not "jumping" by the
+/// relative rule (its step estimate grows to its typical jump) and pays for warm starts and
+/// zone measurements that never answer.
+const JUMP_REGIONS: f64 = 16.0;
 
 /// A zone ends its kind's back-off only when it saved this many times the work its
 /// measurement counted. The counted work (node and exact tests) leaves out what every cached
@@ -549,11 +557,12 @@ impl Coherence {
             // A teleport (a step far beyond the recent ones) gets a fresh pick and no zone
             // measurement: the cursor may jump again, and a measurement costs more than a
             // pick. The next coherent step measures.
-            self.jumped = self.step_estimate.is_some() && step > JUMP_STEPS * estimate;
-            // A jump doubles the estimate instead of entering it: one teleport barely moves
-            // it, and a cursor that really sped up stops counting as jumping after a few
+            let relative_jump = self.step_estimate.is_some() && step > JUMP_STEPS * estimate;
+            self.jumped = relative_jump || moved > JUMP_REGIONS * circumradius(request);
+            // A relative jump doubles the estimate instead of entering it: one teleport barely
+            // moves it, and a cursor that really sped up stops counting as jumping after a few
             // steps (it would otherwise skip every zone and warm start from then on).
-            self.step_estimate = Some(if self.jumped {
+            self.step_estimate = Some(if relative_jump {
                 2.0 * estimate
             } else {
                 0.7 * estimate + 0.3 * step
