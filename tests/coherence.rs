@@ -351,6 +351,32 @@ fn random_clicks_cost_what_fresh_picks_cost() {
     );
 }
 
+/// A cursor reset before every pick (the C ABI's way to a fresh pick) costs what a fresh pick
+/// costs: a first pick measures no zones.
+#[test]
+fn a_reset_before_every_pick_costs_a_fresh_pick() {
+    let snapshot = wavy_sheet();
+    let request = PickRequest {
+        pick_distance: 0.02,
+        ..PickRequest::default()
+    };
+    let mut cached = Cursor::new(request).unwrap();
+    let mut fresh = uncached(request);
+    let mut exact = 0;
+    for step in 0..200 {
+        let x = 0.2 + 0.002 * step as f64;
+        let p = DVec3::new(x, 0.5, wave_height(x, 0.5) + 0.005);
+        cached.reset();
+        assert_eq!(
+            cached.pick(&snapshot, p).unwrap(),
+            fresh.pick(&snapshot, p).unwrap(),
+            "step {step}"
+        );
+        exact += cached.stats().exact_computations;
+    }
+    assert_eq!(exact, fresh.stats().exact_computations);
+}
+
 /// A sliver (doubled area 1.9e-8 of its longest edge squared, above the degenerate cut) picked
 /// a tenth of a micrometre off it, twice: both picks find it, cached as fresh.
 #[test]
@@ -487,10 +513,14 @@ fn far_edits_keep_the_cache_near_edits_invalidate_it() {
     })
     .unwrap();
     let snapshot = scene.commit();
-    let p = DVec3::new(0.5, 0.5, 1.01);
-    cursor.pick(&snapshot, p).unwrap();
-    let p = p + DVec3::new(0.001, 0.0, 0.0);
-    cursor.pick(&snapshot, p).unwrap();
+    // The first pick measures nothing (it might be the only one); the second measures the
+    // zones and the third is answered from them.
+    let mut p = DVec3::new(0.5, 0.5, 1.01);
+    for _ in 0..3 {
+        cursor.pick(&snapshot, p).unwrap();
+        p += DVec3::new(0.001, 0.0, 0.0);
+    }
+    p -= DVec3::new(0.001, 0.0, 0.0);
     assert_eq!(cursor.stats().cache_hits, 1);
     scene
         .set_transform(far, DAffine3::from_translation(DVec3::new(60.0, 0.0, 0.0)))

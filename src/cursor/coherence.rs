@@ -547,7 +547,11 @@ impl Coherence {
             self.scene = Some(snapshot.scene_serial());
         }
         let h = request.pick_distance;
-        self.jumped = false;
+        // The first pick (after creation, a reset or a change of request or scene) is
+        // treated as a jump: nothing says the cursor will move coherently, and a cursor reset
+        // before every pick (a fresh pick through the C ABI) would otherwise measure zones at
+        // every pick, several times the cost of the pick itself.
+        self.jumped = self.last_position.is_none();
         let moved = self
             .last_position
             .map_or(0.0, |last| last.distance(position));
