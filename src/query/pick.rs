@@ -571,8 +571,14 @@ impl ObjectFrame<'_> {
     ) -> Option<Hit> {
         let v = self.instance.mesh.trees.vertex_points[i];
         let q = self.vertex(v);
-        let distance = q.length();
-        if distance * distance > key || (in_region && !frame.contains_point(q, distance)) {
+        // The squared distance against the squared key first: the square root waits for
+        // the closest point, and most primitives a walk reaches are refused here.
+        let distance_sq = q.length_squared();
+        if distance_sq > key {
+            return None;
+        }
+        let distance = distance_sq.sqrt();
+        if in_region && !frame.contains_point(q, distance) {
             return None;
         }
         Some(hit_at(
@@ -598,8 +604,14 @@ impl ObjectFrame<'_> {
         let s = self.instance.mesh.trees.edge_segments[i];
         let (a, b) = (self.vertex(s.a), self.vertex(s.b));
         let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
-        let distance = q.length();
-        if distance * distance > key || (in_region && !frame.meets_segment(a, b, distance)) {
+        // The squared distance against the squared key first: the square root waits for
+        // the closest point, and most primitives a walk reaches are refused here.
+        let distance_sq = q.length_squared();
+        if distance_sq > key {
+            return None;
+        }
+        let distance = distance_sq.sqrt();
+        if in_region && !frame.meets_segment(a, b, distance) {
             return None;
         }
         Some(hit_at(
@@ -626,8 +638,14 @@ impl ObjectFrame<'_> {
         let c = mesh.trees.face_corners[i];
         let (a, b, cc) = (self.vertex(c[0]), self.vertex(c[1]), self.vertex(c[2]));
         let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
-        let distance = q.length();
-        if distance * distance > key || (in_region && !frame.meets_triangle(a, b, cc, distance)) {
+        // The squared distance against the squared key first: the square root waits for
+        // the closest point, and most primitives a walk reaches are refused here.
+        let distance_sq = q.length_squared();
+        if distance_sq > key {
+            return None;
+        }
+        let distance = distance_sq.sqrt();
+        if in_region && !frame.meets_triangle(a, b, cc, distance) {
             return None;
         }
         let triangle = mesh.trees.face_triangles[i];
