@@ -592,13 +592,25 @@ impl Coherence {
         let mut have_objects = false;
         if one_kind_at_a_time {
             for &kind in &kinds[..n] {
-                if let Some(answer) =
+                // A face known to lie at the position (a ray pick's hit) bounds the face
+                // search at distance zero from the root on: that search visits only what
+                // could tie with it, which costs less than a zone answer, a warm start or a
+                // zone measurement would. Faces are searched without them.
+                let known_surface = kind == EntityKind::Face && known_face.is_some();
+                let zone = if known_surface {
+                    None
+                } else {
                     self.zone_answer(kind, snapshot, request, &frame, &mut frames, scratch)
-                {
+                };
+                if let Some(answer) = zone {
                     answered_any = true;
                     found = answer;
                 } else {
-                    let mut start = self.warm_start(snapshot, &frame, kind, moved, &mut frames);
+                    let mut start = if known_surface {
+                        None
+                    } else {
+                        self.warm_start(snapshot, &frame, kind, moved, &mut frames)
+                    };
                     if kind == EntityKind::Face {
                         if let Some(c) = face_candidate(snapshot, &frame, known_face, &mut frames) {
                             offer(&mut start, request.priority, c);
@@ -620,9 +632,11 @@ impl Coherence {
                     );
                     let searched = work(scratch) - before;
                     let best = found.map(|c| c.hit.distance);
-                    if self.learn_from_search(
-                        kind, searched, best, snapshot, request, position, scratch,
-                    ) {
+                    if !known_surface
+                        && self.learn_from_search(
+                            kind, searched, best, snapshot, request, position, scratch,
+                        )
+                    {
                         have_objects = false;
                     }
                 }
@@ -636,7 +650,13 @@ impl Coherence {
             let mut open = [EntityKind::Vertex; 3];
             let mut m = 0;
             for &kind in &kinds[..n] {
-                match self.zone_answer(kind, snapshot, request, &frame, &mut frames, scratch) {
+                // As above: with a known face, faces are searched without their zone.
+                let zone = if kind == EntityKind::Face && known_face.is_some() {
+                    None
+                } else {
+                    self.zone_answer(kind, snapshot, request, &frame, &mut frames, scratch)
+                };
+                match zone {
                     Some(answer) => {
                         answered_any = true;
                         if let Some(c) = answer {
@@ -674,6 +694,9 @@ impl Coherence {
                 );
                 let share = (work(scratch) - before) / m as f64;
                 for &kind in &open[..m] {
+                    if kind == EntityKind::Face && known_face.is_some() {
+                        continue;
+                    }
                     let best = found.filter(|c| c.hit.kind == kind).map(|c| c.hit.distance);
                     self.learn_from_search(kind, share, best, snapshot, request, position, scratch);
                 }
