@@ -8,7 +8,7 @@ use common::*;
 use glam::{DAffine3, DVec3};
 use pickcube::{
     Cursor, CursorOptions, EntityFilter, EntityKind, Hit, MeshDesc, PickRequest, Positions, Ray,
-    Scene, oracle,
+    Scene, Snapshot, oracle,
 };
 use proptest::prelude::{ProptestConfig, any, proptest};
 
@@ -128,6 +128,15 @@ proptest! {
 
 /// A dense grid surface so the cache has many entries; a slow sweep across it must reuse them.
 /// A 61 × 61 grid over the unit square, lifted into a gentle wave (2 cm high).
+/// Picks `p` with a cached and an uncached cursor: the two must agree.
+fn same_pick(cached: &mut Cursor, fresh: &mut Cursor, snapshot: &Snapshot, p: DVec3, step: usize) {
+    assert_eq!(
+        cached.pick(snapshot, p).unwrap(),
+        fresh.pick(snapshot, p).unwrap(),
+        "step {step}"
+    );
+}
+
 fn wavy_sheet() -> std::sync::Arc<pickcube::Snapshot> {
     let n = 60u32;
     let mut positions = Vec::new();
@@ -173,11 +182,7 @@ fn a_slow_sweep_hits_the_cache_and_walks_the_trees_less() {
         let (x, y) = (0.2 + 0.6 * t, 0.3 + 0.1 * (t * 9.0).sin());
         // Hovering 5 mm (a quarter of the pick distance) above the wavy surface.
         let p = DVec3::new(x, y, wave_height(x, y) + 0.005);
-        assert_eq!(
-            cached.pick(&snapshot, p).unwrap(),
-            fresh.pick(&snapshot, p).unwrap(),
-            "step {step}"
-        );
+        same_pick(&mut cached, &mut fresh, &snapshot, p, step);
     }
     let (c, f) = (cached.stats(), fresh.stats());
     assert_eq!((c.picks, f.picks), (400, 400));
@@ -299,11 +304,7 @@ fn a_sustained_speed_up_stops_counting_as_jumps() {
         let y = 0.5 + 0.2 * (3.0 * x).sin();
         let p = DVec3::new(x.min(0.95), y, wave_height(x, y) + 0.005);
         let before = cached.stats().cache_hits;
-        assert_eq!(
-            cached.pick(&snapshot, p).unwrap(),
-            fresh.pick(&snapshot, p).unwrap(),
-            "step {step}"
-        );
+        same_pick(&mut cached, &mut fresh, &snapshot, p, step);
         if step >= 150 {
             hits_when_fast += cached.stats().cache_hits - before;
         }
@@ -336,11 +337,7 @@ fn random_clicks_cost_what_fresh_picks_cost() {
         let x0 = if step % 2 == 0 { 0.0 } else { 0.6 };
         let (x, y) = (x0 + rng.range(0.0, 0.4), rng.range(0.0, 1.0));
         let p = DVec3::new(x, y, wave_height(x, y) + rng.range(-0.003, 0.003));
-        assert_eq!(
-            cached.pick(&snapshot, p).unwrap(),
-            fresh.pick(&snapshot, p).unwrap(),
-            "step {step}"
-        );
+        same_pick(&mut cached, &mut fresh, &snapshot, p, step);
     }
     let (c, f) = (cached.stats(), fresh.stats());
     // One measurement lists a few dozen faces at most; a cursor still measuring and warm
@@ -367,11 +364,7 @@ fn a_reset_before_every_pick_costs_a_fresh_pick() {
         let x = 0.2 + 0.002 * step as f64;
         let p = DVec3::new(x, 0.5, wave_height(x, 0.5) + 0.005);
         cached.reset();
-        assert_eq!(
-            cached.pick(&snapshot, p).unwrap(),
-            fresh.pick(&snapshot, p).unwrap(),
-            "step {step}"
-        );
+        same_pick(&mut cached, &mut fresh, &snapshot, p, step);
         exact += cached.stats().exact_computations;
     }
     assert_eq!(exact, fresh.stats().exact_computations);

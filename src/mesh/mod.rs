@@ -261,6 +261,16 @@ pub struct Mesh {
 }
 
 impl Mesh {
+    /// The largest coordinate magnitude of the mesh's local bounds: the scale of its storage
+    /// coordinates, which the queries' rounding allowances grow with.
+    pub(crate) fn local_extent(&self) -> f32 {
+        self.bounds
+            .min
+            .abs()
+            .max(self.bounds.max.abs())
+            .max_element()
+    }
+
     /// Validates `desc` and builds the mesh. On error nothing is kept.
     ///
     /// # Errors

@@ -160,13 +160,7 @@ impl<'a> ObjectFrame<'a> {
         // Rounding in `local_position` and in the query-frame vertices is far below this
         // slack; widening every box by it keeps culling and pruning conservative, so exact
         // ties are never pruned.
-        let mesh_extent = instance
-            .mesh
-            .bounds
-            .min
-            .abs()
-            .max(instance.mesh.bounds.max.abs())
-            .max_element() as f64;
+        let mesh_extent = f64::from(instance.mesh.local_extent());
         let slack = 1e-11
             * (local_position.abs().max_element() + extent.max_element() + mesh_extent.max(0.0));
         Self {
@@ -204,14 +198,7 @@ impl<'a> ObjectFrame<'a> {
 
     /// The region in `f32` for the fast region walk ([`crate::bvh::WideTree::walk_region`]).
     pub(crate) fn region_query(&self) -> crate::bvh::RegionQuery {
-        let mesh_extent = self
-            .instance
-            .mesh
-            .bounds
-            .min
-            .abs()
-            .max(self.instance.mesh.bounds.max.abs())
-            .max_element();
+        let mesh_extent = self.instance.mesh.local_extent();
         let p = self.local_position.as_vec3a();
         // Covers |p − p32| (half an f32 ulp of |p|) and the cancellation in box − p (an ulp
         // of the box coordinates), with a wide margin.
@@ -920,12 +907,7 @@ pub(crate) fn is_inside(object: &ObjectFrame<'_>, counters: &mut TraversalCounte
     }
     let trees = &mesh.trees;
     let origin = object.local_position;
-    let extent = mesh
-        .bounds
-        .min
-        .abs()
-        .max(mesh.bounds.max.abs())
-        .max_element() as f64;
+    let extent = f64::from(mesh.local_extent());
     let mut votes = 0;
     for (cast, dir) in INSIDE_DIRECTIONS.into_iter().enumerate() {
         if cast == 2 && votes != 1 {

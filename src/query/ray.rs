@@ -90,12 +90,7 @@ pub(crate) fn object_surface_hit(
     let local_dir = instance.from_world.transform_vector3(dir);
     let mesh = &instance.mesh;
     let trees = &mesh.trees;
-    let extent = mesh
-        .bounds
-        .min
-        .abs()
-        .max(mesh.bounds.max.abs())
-        .max_element() as f64;
+    let extent = f64::from(mesh.local_extent());
     let query = RayQuery::new(local_origin, local_dir, t_max, extent);
     let sheared = geom::ShearedRay::new(local_origin, local_dir)?;
     let mut best_t = t_max;
