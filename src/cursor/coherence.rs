@@ -397,7 +397,18 @@ impl Coherence {
         let h = request.pick_distance;
         let r = circumradius(request);
         let step = self.step_estimate.unwrap_or(h * 0.25);
-        let cap = r + (CAP_STEPS * step).max(CAP_MIN * h);
+        let mut cap = r + (CAP_STEPS * step).max(CAP_MIN * h);
+        // The kind's last measurement, in this snapshot, found `ZONE_PRIMITIVES + 1`
+        // primitives within its clearance of its centre (or everything within it): they are
+        // all within that clearance plus the distance moved from here, so the search need not
+        // look farther, and until its list fills it is pruned by that instead of the cap. A
+        // bound that were too short would only shorten the zone: the clearance returned is
+        // always one within which the search saw everything.
+        let previous = &self.zones[index];
+        if previous.cost > 0.0 && previous.commit == snapshot.commit_number() {
+            let bound = (previous.clearance + previous.centre.distance(position)) * (1.0 + 1e-9);
+            cap = cap.min(bound);
+        }
         // The dropped zone's storage, refilled.
         let mut near = std::mem::take(&mut self.zones[index].near);
         let before = work(scratch);
