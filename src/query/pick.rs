@@ -41,22 +41,31 @@ pub(crate) struct QueryFrame {
 impl QueryFrame {
     pub(crate) fn new(request: &PickRequest, position: DVec3) -> Self {
         let h = request.pick_distance;
-        let rotation = match request.shape {
+        let (rotation, axis_aligned) = match request.shape {
             // The default, unrotated cube: the identity without normalizing and expanding it.
-            RegionShape::Cube if request.orientation == DQuat::IDENTITY => DMat3::IDENTITY,
-            RegionShape::Cube => DMat3::from_quat(request.orientation.normalize()),
-            RegionShape::Sphere => DMat3::IDENTITY,
+            RegionShape::Cube if request.orientation == DQuat::IDENTITY => (DMat3::IDENTITY, true),
+            RegionShape::Cube => {
+                let rotation = DMat3::from_quat(request.orientation.normalize());
+                (rotation, rotation == DMat3::IDENTITY)
+            }
+            RegionShape::Sphere => (DMat3::IDENTITY, true),
         };
-        let abs = DMat3::from_cols(
-            rotation.x_axis.abs(),
-            rotation.y_axis.abs(),
-            rotation.z_axis.abs(),
-        );
-        let extent = abs * DVec3::splat(h);
+        // The world box's half extent: |rotation| · (h, h, h), which is (h, h, h) itself for
+        // the identity (the products with its zeros add nothing).
+        let extent = if axis_aligned {
+            DVec3::splat(h)
+        } else {
+            let abs = DMat3::from_cols(
+                rotation.x_axis.abs(),
+                rotation.y_axis.abs(),
+                rotation.z_axis.abs(),
+            );
+            abs * DVec3::splat(h)
+        };
         Self {
             position,
             rotation,
-            axis_aligned: rotation == DMat3::IDENTITY,
+            axis_aligned,
             h,
             shape: request.shape,
             world_min: position - extent,
