@@ -126,8 +126,6 @@ proptest! {
     }
 }
 
-/// A dense grid surface so the cache has many entries; a slow sweep across it must reuse them.
-/// A 61 × 61 grid over the unit square, lifted into a gentle wave (2 cm high).
 /// Picks `p` with a cached and an uncached cursor: the two must agree.
 fn same_pick(cached: &mut Cursor, fresh: &mut Cursor, snapshot: &Snapshot, p: DVec3, step: usize) {
     assert_eq!(
@@ -137,6 +135,17 @@ fn same_pick(cached: &mut Cursor, fresh: &mut Cursor, snapshot: &Snapshot, p: DV
     );
 }
 
+/// The wavy sheet with a cached and an uncached cursor for `request`.
+fn sheet_with_cursors(request: PickRequest) -> (std::sync::Arc<Snapshot>, Cursor, Cursor) {
+    (
+        wavy_sheet(),
+        Cursor::new(request).unwrap(),
+        uncached(request),
+    )
+}
+
+/// A dense grid surface so the cache has many entries; a slow sweep across it must reuse them.
+/// A 61 × 61 grid over the unit square, lifted into a gentle wave (2 cm high).
 fn wavy_sheet() -> std::sync::Arc<pickcube::Snapshot> {
     let n = 60u32;
     let mut positions = Vec::new();
@@ -170,13 +179,10 @@ fn wave_height(x: f64, y: f64) -> f64 {
 
 #[test]
 fn a_slow_sweep_hits_the_cache_and_walks_the_trees_less() {
-    let snapshot = wavy_sheet();
-    let request = PickRequest {
+    let (snapshot, mut cached, mut fresh) = sheet_with_cursors(PickRequest {
         pick_distance: 0.02,
         ..PickRequest::default()
-    };
-    let mut cached = Cursor::new(request).unwrap();
-    let mut fresh = uncached(request);
+    });
     for step in 0..400 {
         let t = step as f64 / 400.0;
         let (x, y) = (0.2 + 0.6 * t, 0.3 + 0.1 * (t * 9.0).sin());
@@ -291,13 +297,10 @@ fn a_far_mesh_centre_is_within_the_zone_rounding_allowance() {
 /// that moves fast: its zones are measured and answer picks again.
 #[test]
 fn a_sustained_speed_up_stops_counting_as_jumps() {
-    let snapshot = wavy_sheet();
-    let request = PickRequest {
+    let (snapshot, mut cached, mut fresh) = sheet_with_cursors(PickRequest {
         pick_distance: 0.02,
         ..PickRequest::default()
-    };
-    let mut cached = Cursor::new(request).unwrap();
-    let mut fresh = uncached(request);
+    });
     let (mut x, mut hits_when_fast) = (0.1f64, 0);
     for step in 0..300 {
         x += if step < 100 { 0.0005 } else { 0.005 };
@@ -322,14 +325,11 @@ fn a_sustained_speed_up_stops_counting_as_jumps() {
 /// otherwise stay answered, cheaply, from the vertex zone of that first pick.)
 #[test]
 fn random_clicks_cost_what_fresh_picks_cost() {
-    let snapshot = wavy_sheet();
-    let request = PickRequest {
+    let (snapshot, mut cached, mut fresh) = sheet_with_cursors(PickRequest {
         pick_distance: 0.005,
         filter: EntityFilter::FACE,
         ..PickRequest::default()
-    };
-    let mut cached = Cursor::new(request).unwrap();
-    let mut fresh = uncached(request);
+    });
     let mut rng = Rng::new(7);
     for step in 0..300 {
         // Alternate halves of the sheet: every step is at least 0.2 long (the region's
@@ -352,13 +352,10 @@ fn random_clicks_cost_what_fresh_picks_cost() {
 /// costs: a first pick measures no zones.
 #[test]
 fn a_reset_before_every_pick_costs_a_fresh_pick() {
-    let snapshot = wavy_sheet();
-    let request = PickRequest {
+    let (snapshot, mut cached, mut fresh) = sheet_with_cursors(PickRequest {
         pick_distance: 0.02,
         ..PickRequest::default()
-    };
-    let mut cached = Cursor::new(request).unwrap();
-    let mut fresh = uncached(request);
+    });
     let mut exact = 0;
     for step in 0..200 {
         let x = 0.2 + 0.002 * step as f64;

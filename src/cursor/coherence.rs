@@ -398,7 +398,8 @@ impl Coherence {
         let r = circumradius(request);
         let step = self.step_estimate.unwrap_or(h * 0.25);
         let mut cap = r + (CAP_STEPS * step).max(CAP_MIN * h);
-        // The kind's last measurement, in this snapshot, found `ZONE_PRIMITIVES + 1`
+        // The kind's last measurement (a zone's cost is set when it is measured), in this
+        // snapshot, found `ZONE_PRIMITIVES + 1`
         // primitives within its clearance of its centre (or everything within it): they are
         // all within that clearance plus the distance moved from here, so the search need not
         // look farther, and until its list fills it is pruned by that instead of the cap. A
@@ -601,13 +602,14 @@ impl Coherence {
         // The candidate objects of this position, collected once, on the first tree search (a
         // zone measurement overwrites them, so each search comes before its measurement).
         let mut have_objects = false;
+        // A face known to lie at the position (a ray pick's hit) bounds the face search at
+        // distance zero from the root on: that search visits only what could tie with it,
+        // which costs less than a zone answer, a warm start or a zone measurement would.
+        // Faces are then searched without them.
+        let from_known_face = |kind: EntityKind| kind == EntityKind::Face && known_face.is_some();
         if one_kind_at_a_time {
             for &kind in &kinds[..n] {
-                // A face known to lie at the position (a ray pick's hit) bounds the face
-                // search at distance zero from the root on: that search visits only what
-                // could tie with it, which costs less than a zone answer, a warm start or a
-                // zone measurement would. Faces are searched without them.
-                let known_surface = kind == EntityKind::Face && known_face.is_some();
+                let known_surface = from_known_face(kind);
                 let zone = if known_surface {
                     None
                 } else {
@@ -661,8 +663,7 @@ impl Coherence {
             let mut open = [EntityKind::Vertex; 3];
             let mut m = 0;
             for &kind in &kinds[..n] {
-                // As above: with a known face, faces are searched without their zone.
-                let zone = if kind == EntityKind::Face && known_face.is_some() {
+                let zone = if from_known_face(kind) {
                     None
                 } else {
                     self.zone_answer(kind, snapshot, request, &frame, &mut frames, scratch)
@@ -705,7 +706,7 @@ impl Coherence {
                 );
                 let share = (work(scratch) - before) / m as f64;
                 for &kind in &open[..m] {
-                    if kind == EntityKind::Face && known_face.is_some() {
+                    if from_known_face(kind) {
                         continue;
                     }
                     let best = found.filter(|c| c.hit.kind == kind).map(|c| c.hit.distance);

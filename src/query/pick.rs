@@ -295,6 +295,18 @@ fn hit_at(
     }
 }
 
+/// The length of `q` (the query-frame closest point of a primitive) if its square is within
+/// `key` (a squared pruning distance, see [`prune_key`]). The squares are compared first: the
+/// square root waits for the closest point, and most primitives a walk reaches are refused.
+#[inline(always)]
+fn distance_within(q: DVec3, key: f64) -> Option<f64> {
+    let distance_sq = q.length_squared();
+    if distance_sq > key {
+        return None;
+    }
+    Some(distance_sq.sqrt())
+}
+
 /// Squared distance used to prune the traversal given the best distance so far. The margin
 /// keeps exact ties (which the ranking may still decide by id) inside the search.
 #[inline]
@@ -567,13 +579,7 @@ impl ObjectFrame<'_> {
     ) -> Option<Hit> {
         let v = self.instance.mesh.trees.vertex_points[i];
         let q = self.vertex(v);
-        // The squared distance against the squared key first: the square root waits for
-        // the closest point, and most primitives a walk reaches are refused here.
-        let distance_sq = q.length_squared();
-        if distance_sq > key {
-            return None;
-        }
-        let distance = distance_sq.sqrt();
+        let distance = distance_within(q, key)?;
         if in_region && !frame.contains_point(q, distance) {
             return None;
         }
@@ -600,13 +606,7 @@ impl ObjectFrame<'_> {
         let s = self.instance.mesh.trees.edge_segments[i];
         let (a, b) = (self.vertex(s.a), self.vertex(s.b));
         let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
-        // The squared distance against the squared key first: the square root waits for
-        // the closest point, and most primitives a walk reaches are refused here.
-        let distance_sq = q.length_squared();
-        if distance_sq > key {
-            return None;
-        }
-        let distance = distance_sq.sqrt();
+        let distance = distance_within(q, key)?;
         if in_region && !frame.meets_segment(a, b, distance) {
             return None;
         }
@@ -634,13 +634,7 @@ impl ObjectFrame<'_> {
         let c = mesh.trees.face_corners[i];
         let (a, b, cc) = (self.vertex(c[0]), self.vertex(c[1]), self.vertex(c[2]));
         let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
-        // The squared distance against the squared key first: the square root waits for
-        // the closest point, and most primitives a walk reaches are refused here.
-        let distance_sq = q.length_squared();
-        if distance_sq > key {
-            return None;
-        }
-        let distance = distance_sq.sqrt();
+        let distance = distance_within(q, key)?;
         if in_region && !frame.meets_triangle(a, b, cc, distance) {
             return None;
         }
