@@ -27,13 +27,18 @@ const STEPS: f32 = 255.0;
 const LEAF_VISIT: f32 = 1.5;
 
 /// The wide nodes of `bvh2` (built with one primitive per leaf) and the primitive order of
-/// their leaves. `max_leaf` (1 to 3) bounds the primitives of a leaf child.
-pub(crate) fn collapse(bvh2: &Bvh2, max_leaf: u32) -> (Vec<CwBvhNode>, Vec<u32>) {
+/// their leaves. `max_leaf` (1 to 3) bounds the primitives of a leaf child. `sizes` is working
+/// memory, kept by the caller for the next collapse.
+pub(crate) fn collapse(
+    bvh2: &Bvh2,
+    max_leaf: u32,
+    sizes: &mut Vec<[u32; 2]>,
+) -> (Vec<CwBvhNode>, Vec<u32>) {
     let binary = &bvh2.nodes;
     if binary.is_empty() {
         return (Vec::new(), Vec::new());
     }
-    let sizes = subtree_sizes(bvh2, max_leaf);
+    let sizes = subtree_sizes(bvh2, max_leaf, sizes);
     let mut nodes = Vec::with_capacity(binary.len() / 8 + 1);
     nodes.push(CwBvhNode::default());
     let mut order = Vec::with_capacity(bvh2.primitive_indices.len());
@@ -232,11 +237,11 @@ fn leaf_primitives(bvh2: &Bvh2, index: u32, stack: &mut Vec<u32>, order: &mut Ve
 /// Per binary node: the primitives under it, and its cover (see [`open_children`]). The two
 /// numbers of a node sit together, and those of two siblings in one 16-byte block, so the
 /// collapse reads both children's with one cache line.
-struct Sizes {
-    per_node: Vec<[u32; 2]>,
+struct Sizes<'a> {
+    per_node: &'a [[u32; 2]],
 }
 
-impl Sizes {
+impl Sizes<'_> {
     #[inline]
     fn count(&self, node: u32) -> u32 {
         self.per_node[node as usize][0]
@@ -256,7 +261,8 @@ impl Sizes {
 /// the whole node array (twice as slow at a million triangles). A node is done once its count
 /// is set (every subtree holds a primitive). The few nodes above a child stored before its
 /// parent are finished by a depth-first walk from the root that enters only unfinished nodes.
-fn subtree_sizes(bvh2: &Bvh2, max_leaf: u32) -> Sizes {
+/// `per_node` is the memory for them (any previous contents are discarded).
+fn subtree_sizes<'a>(bvh2: &Bvh2, max_leaf: u32, per_node: &'a mut Vec<[u32; 2]>) -> Sizes<'a> {
     let binary = &bvh2.nodes;
     let combine = |l: [u32; 2], r: [u32; 2]| {
         let count = l[0] + r[0];
@@ -267,7 +273,8 @@ fn subtree_sizes(bvh2: &Bvh2, max_leaf: u32) -> Sizes {
         };
         [count, cover]
     };
-    let mut per_node = vec![[0u32; 2]; binary.len()];
+    per_node.clear();
+    per_node.resize(binary.len(), [0, 0]);
     for (i, node) in binary.iter().enumerate().rev() {
         if node.is_leaf() {
             per_node[i] = [node.prim_count, 1];
@@ -494,6 +501,8 @@ mod shape_tests {
     #[test]
     fn subtree_sizes_do_not_depend_on_the_node_order() {
         let mut rng = Rng(0x0bad_cafe_f00d_1234);
+        // One buffer for every round: what a previous tree left in it must not matter.
+        let mut buffer = Vec::new();
         for round in 0..200 {
             let n = 1 + (rng.next() % 400) as u32;
             let boxes = random_boxes(n as usize, &mut rng, 10.0, 0.0);
@@ -503,7 +512,7 @@ mod shape_tests {
             let shuffled = shuffled(&ordered, &mut rng);
             for bvh2 in [&ordered, &shuffled] {
                 for max_leaf in 1..=3 {
-                    let sizes = super::subtree_sizes(bvh2, max_leaf);
+                    let sizes = super::subtree_sizes(bvh2, max_leaf, &mut buffer);
                     for i in 0..bvh2.nodes.len() {
                         assert_eq!(
                             sizes.per_node[i],
@@ -534,7 +543,7 @@ mod shape_tests {
     /// lies under them (and under their parent's decoded box).
     fn check(bvh2: &Bvh2, boxes: &[Aabb], max_leaf: u32, what: &str) {
         let n = boxes.len();
-        let (nodes, order) = super::collapse(bvh2, max_leaf);
+        let (nodes, order) = super::collapse(bvh2, max_leaf, &mut Vec::new());
         assert_eq!(order.len(), n, "{what}");
         let mut seen = vec![0u32; n];
         let mut node_seen = vec![0u32; nodes.len()];

@@ -74,9 +74,35 @@ pub(crate) struct WideTree {
     bounds: Aabb,
 }
 
+/// The buffers of tree builds, reused across the trees of one mesh. The faces' tree is built
+/// first and is the largest, so the edge and vertex trees reuse its memory instead of touching
+/// fresh pages: every page a build touches for the first time costs a kernel page fault, and
+/// those were about a sixth of a mesh build (see docs/PERFORMANCE.md).
+#[derive(Default)]
+pub(crate) struct TreeBuilder {
+    /// The boxes of the tree to build next, filled by the caller; consumed by the build.
+    pub boxes: Vec<Aabb>,
+    ploc: PlocBuilder,
+    binary: Bvh2,
+    reinsertion: ReinsertionOptimizer,
+    sizes: Vec<[u32; 2]>,
+}
+
 impl WideTree {
     /// Builds a tree over `boxes`; returns it and the leaf order (`order[slot] = primitive`).
-    fn build(mut boxes: Vec<Aabb>, params: BvhBuildParams) -> (WideTree, Vec<u32>) {
+    #[cfg(test)]
+    fn build(boxes: Vec<Aabb>, params: BvhBuildParams) -> (WideTree, Vec<u32>) {
+        let mut builder = TreeBuilder {
+            boxes,
+            ..TreeBuilder::default()
+        };
+        WideTree::build_with(&mut builder, params)
+    }
+
+    /// Builds a tree over `builder.boxes` (left empty); returns it and the leaf order
+    /// (`order[slot] = primitive`).
+    fn build_with(builder: &mut TreeBuilder, params: BvhBuildParams) -> (WideTree, Vec<u32>) {
+        let boxes = &mut builder.boxes;
         if boxes.is_empty() {
             return (WideTree::default(), Vec::new());
         }
@@ -85,7 +111,7 @@ impl WideTree {
         // padding of 1e-5 of the overall extent keeps the costs meaningful; larger boxes only
         // make culling slightly more conservative, never wrong.
         let mut total = Aabb::empty();
-        for b in &boxes {
+        for b in boxes.iter() {
             total = total.union(b);
         }
         let pad =
@@ -102,17 +128,35 @@ impl WideTree {
         // obvhs's PLOC build and reinsertion, then our greedy collapse into wide nodes
         // (`collapse`): no ray-octant child ordering (our traversals order children by
         // distance) and no cost table.
-        let mut binary = PlocBuilder::with_capacity(boxes.len()).build(
+        // Buffers too small for this tree are replaced by zeroed ones: the build's own writes
+        // are then the first touch of their pages (growing them would write every node twice).
+        let n = boxes.len();
+        if builder.binary.nodes.capacity() < 2 * n - 1 {
+            builder.ploc = PlocBuilder::with_capacity(n);
+            builder.binary = Bvh2::zeroed(n);
+        }
+        let binary = &mut builder.binary;
+        let mut indices = std::mem::take(&mut binary.primitive_indices);
+        indices.clear();
+        indices.extend(0..n as u32);
+        builder.ploc.build_with_bvh(
+            binary,
             params.ploc_search_distance,
-            &boxes,
-            (0..boxes.len() as u32).collect::<Vec<_>>(),
+            boxes,
+            indices,
             params.sort_precision,
             params.search_depth_threshold,
         );
-        ReinsertionOptimizer::default().run(&mut binary, params.reinsertion_batch_ratio, None);
+        boxes.clear();
+        builder
+            .reinsertion
+            .run(binary, params.reinsertion_batch_ratio, None);
         let bounds = *binary.nodes[0].aabb();
-        let (mut nodes, order) = collapse::collapse(&binary, params.max_prims_per_leaf.clamp(1, 3));
-        drop(binary);
+        let (mut nodes, order) = collapse::collapse(
+            binary,
+            params.max_prims_per_leaf.clamp(1, 3),
+            &mut builder.sizes,
+        );
         nodes.shrink_to_fit();
         (WideTree { nodes, bounds }, order)
     }
@@ -186,18 +230,16 @@ impl EntityTrees {
 
     pub(crate) fn build(positions: &[Vec3], triangles: &[[u32; 3]], topology: &Topology) -> Self {
         let p = |i: u32| positions[i as usize];
+        let mut builder = TreeBuilder::default();
 
         let live: Vec<u32> = (0..triangles.len() as u32)
             .filter(|&t| !topology.degenerate[t as usize])
             .collect();
-        let boxes: Vec<Aabb> = live
-            .iter()
-            .map(|&t| {
-                let c = triangles[t as usize];
-                aabb_of(&[p(c[0]), p(c[1]), p(c[2])])
-            })
-            .collect();
-        let (faces, order) = WideTree::build(boxes, mesh_build_params());
+        builder.boxes.extend(live.iter().map(|&t| {
+            let c = triangles[t as usize];
+            aabb_of(&[p(c[0]), p(c[1]), p(c[2])])
+        }));
+        let (faces, order) = WideTree::build_with(&mut builder, mesh_build_params());
         let face_triangles: Vec<u32> = order.iter().map(|&k| live[k as usize]).collect();
         let face_corners: Vec<[u32; 3]> = face_triangles
             .iter()
@@ -220,19 +262,16 @@ impl EntityTrees {
                 });
             }
         }
-        let boxes: Vec<Aabb> = segments
-            .iter()
-            .map(|s| aabb_of(&[p(s.a), p(s.b)]))
-            .collect();
-        let (edges, order) = WideTree::build(boxes, mesh_build_params());
+        builder
+            .boxes
+            .extend(segments.iter().map(|s| aabb_of(&[p(s.a), p(s.b)])));
+        let (edges, order) = WideTree::build_with(&mut builder, mesh_build_params());
         let edge_segments: Vec<SegmentRef> = order.iter().map(|&k| segments[k as usize]).collect();
 
-        let boxes: Vec<Aabb> = topology
-            .vertices
-            .iter()
-            .map(|&v| aabb_of(&[p(v)]))
-            .collect();
-        let (vertices, order) = WideTree::build(boxes, mesh_build_params());
+        builder
+            .boxes
+            .extend(topology.vertices.iter().map(|&v| aabb_of(&[p(v)])));
+        let (vertices, order) = WideTree::build_with(&mut builder, mesh_build_params());
         let vertex_points: Vec<u32> = order
             .iter()
             .map(|&k| topology.vertices[k as usize])
