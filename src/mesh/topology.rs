@@ -41,10 +41,16 @@ impl Topology {
         // so that the triangles sharing an edge are adjacent in the list. A counting sort by
         // the smaller end followed by tiny per-vertex sorts is linear in practice.
         let half_edges = sorted_half_edges(triangles, &weld, positions.len())?;
-        let auto_closed = !half_edges.is_empty()
-            && half_edges
-                .edges()
-                .all(|(_, _, sharing)| sharing.len() % 2 == 0);
+        let cos_feature = desc.feature_angle_degrees.to_radians().cos();
+        let scan = scan_edges(
+            &half_edges,
+            &degenerate,
+            &normals,
+            triangles.len(),
+            desc.face_ids,
+            desc.edges.is_none().then_some(cos_feature),
+        );
+        let auto_closed = scan.closed;
 
         let (triangle_faces, face_count) = match desc.face_ids {
             Some(ids) => {
@@ -54,28 +60,16 @@ impl Topology {
                 (ids.to_vec(), distinct.len())
             }
             None => derive_faces(
-                triangles,
                 &degenerate,
                 &normals,
-                &half_edges,
+                &scan.neighbours,
                 desc.coplanar_angle_degrees,
             ),
         };
 
         let (edge_offsets, edge_points, chain_breaks) = match desc.edges {
             Some(edges) => (edges.offsets.to_vec(), edges.indices.to_vec(), Vec::new()),
-            None => {
-                let cos_feature = desc.feature_angle_degrees.to_radians().cos();
-                let segments = feature_segments(
-                    &half_edges,
-                    &degenerate,
-                    &normals,
-                    &triangle_faces,
-                    desc.face_ids.is_some(),
-                    cos_feature,
-                );
-                chain_polylines(positions, &segments, cos_feature)
-            }
+            None => chain_polylines(positions, &scan.feature_segments, cos_feature),
         };
 
         let vertices = match desc.vertices {
@@ -315,31 +309,97 @@ fn degeneracy_and_normals(
     (degenerate, normals)
 }
 
-/// Groups coplanar neighbours into faces by region growing from a seed triangle; every member
-/// is compared with the seed's normal, so slowly curving surfaces do not merge by drift.
-fn derive_faces(
-    triangles: &[[u32; 3]],
+/// What one pass over the welded edges finds.
+struct EdgeScan {
+    /// Every edge shared by an even, non-zero number of triangles (and there is an edge).
+    closed: bool,
+    /// Per triangle, up to three non-degenerate triangles sharing a two-triangle edge with it
+    /// ([`NONE`] where there are fewer); empty when faces are given.
+    neighbours: Vec<[u32; 3]>,
+    /// Welded segments that are feature edges; empty when edges are given.
+    feature_segments: Vec<(u32, u32)>,
+}
+
+/// One pass over the welded edges for everything derived from them: whether the mesh is
+/// closed, the triangle adjacency that face derivation grows regions over (unless `face_ids`
+/// are given) and the feature segments (when `cos_feature` is given). A pass per purpose cost
+/// about 40 instructions per edge each, three million edges at a million triangles.
+///
+/// Feature edges are boundaries, non-manifold edges, edges between different explicit faces,
+/// and edges with a dihedral angle above the feature angle.
+fn scan_edges(
+    half_edges: &HalfEdges,
     degenerate: &[bool],
     normals: &[DVec3],
-    half_edges: &HalfEdges,
-    coplanar_angle_degrees: f64,
-) -> (Vec<u32>, usize) {
-    let n = triangles.len();
-    let mut neighbours = vec![[NONE; 3]; n];
-    let mut fill = vec![0u8; n];
-    for (_, _, sharing) in half_edges.edges() {
-        if let [[_, t0], [_, t1]] = *sharing {
-            if !degenerate[t0 as usize] && !degenerate[t1 as usize] {
-                for (a, b) in [(t0, t1), (t1, t0)] {
-                    let slot = &mut fill[a as usize];
-                    if *slot < 3 {
-                        neighbours[a as usize][*slot as usize] = b;
-                        *slot += 1;
+    triangle_count: usize,
+    face_ids: Option<&[u32]>,
+    cos_feature: Option<f64>,
+) -> EdgeScan {
+    let want_neighbours = face_ids.is_none();
+    let mut neighbours = if want_neighbours {
+        vec![[NONE; 3]; triangle_count]
+    } else {
+        Vec::new()
+    };
+    let mut fill = if want_neighbours {
+        vec![0u8; triangle_count]
+    } else {
+        Vec::new()
+    };
+    let mut closed = !half_edges.is_empty();
+    let mut feature_segments = Vec::new();
+    for (lo, hi, sharing) in half_edges.edges() {
+        closed &= sharing.len() % 2 == 0;
+        if want_neighbours {
+            if let [[_, t0], [_, t1]] = *sharing {
+                if !degenerate[t0 as usize] && !degenerate[t1 as usize] {
+                    for (a, b) in [(t0, t1), (t1, t0)] {
+                        let slot = &mut fill[a as usize];
+                        if *slot < 3 {
+                            neighbours[a as usize][*slot as usize] = b;
+                            *slot += 1;
+                        }
                     }
                 }
             }
         }
+        let Some(cos_feature) = cos_feature else {
+            continue;
+        };
+        let mut live = sharing
+            .iter()
+            .map(|e| e[1])
+            .filter(|&t| !degenerate[t as usize]);
+        let (first, second, more) = (live.next(), live.next(), live.next().is_some());
+        let feature = match (first, second, more) {
+            (None, _, _) => false,
+            (Some(t0), Some(t1), false) => {
+                let (t0, t1) = (t0 as usize, t1 as usize);
+                face_ids.is_some_and(|f| f[t0] != f[t1])
+                    || normals[t0].dot(normals[t1]) < cos_feature
+            }
+            _ => true,
+        };
+        if feature {
+            feature_segments.push((lo, hi));
+        }
     }
+    EdgeScan {
+        closed,
+        neighbours,
+        feature_segments,
+    }
+}
+
+/// Groups coplanar neighbours into faces by region growing from a seed triangle; every member
+/// is compared with the seed's normal, so slowly curving surfaces do not merge by drift.
+fn derive_faces(
+    degenerate: &[bool],
+    normals: &[DVec3],
+    neighbours: &[[u32; 3]],
+    coplanar_angle_degrees: f64,
+) -> (Vec<u32>, usize) {
+    let n = degenerate.len();
     let cos_tol = coplanar_angle_degrees.to_radians().cos();
     let mut faces = vec![NONE; n];
     let mut next_face = 0u32;
@@ -368,39 +428,6 @@ fn derive_faces(
         next_face += 1;
     }
     (faces, next_face as usize)
-}
-
-/// Welded segments that are feature edges: boundaries, non-manifold edges, edges between
-/// different explicit faces, and edges with a dihedral angle above the feature angle.
-fn feature_segments(
-    half_edges: &HalfEdges,
-    degenerate: &[bool],
-    normals: &[DVec3],
-    faces: &[u32],
-    explicit_faces: bool,
-    cos_feature: f64,
-) -> Vec<(u32, u32)> {
-    let mut segments = Vec::new();
-    for (lo, hi, sharing) in half_edges.edges() {
-        let mut live = sharing
-            .iter()
-            .map(|e| e[1])
-            .filter(|&t| !degenerate[t as usize]);
-        let (first, second, more) = (live.next(), live.next(), live.next().is_some());
-        let feature = match (first, second, more) {
-            (None, _, _) => false,
-            (Some(t0), Some(t1), false) => {
-                let (t0, t1) = (t0 as usize, t1 as usize);
-                (explicit_faces && faces[t0] != faces[t1])
-                    || normals[t0].dot(normals[t1]) < cos_feature
-            }
-            _ => true,
-        };
-        if feature {
-            segments.push((lo, hi));
-        }
-    }
-    segments
 }
 
 /// Chains feature segments into polylines. Chains break at junctions (degree ≠ 2) and at turns
