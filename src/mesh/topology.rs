@@ -218,9 +218,29 @@ fn sorted_half_edges(
         }
     }
     for v in 0..vertex_count {
-        entries[start[v] as usize..start[v + 1] as usize].sort_unstable();
+        sort_by_far_end(&mut entries[start[v] as usize..start[v + 1] as usize]);
     }
     Ok(HalfEdges { start, entries })
+}
+
+/// Sorts one vertex's entries `[hi, triangle]`, which were filled in triangle order, by `hi`:
+/// a stable insertion sort, so entries with the same `hi` stay in triangle order and the
+/// result is the one of a full sort. A vertex has about six entries; the library sort's call
+/// and dispatch cost several times the sorting at that size.
+fn sort_by_far_end(entries: &mut [[u32; 2]]) {
+    if entries.len() > 32 {
+        entries.sort_unstable();
+        return;
+    }
+    for i in 1..entries.len() {
+        let entry = entries[i];
+        let mut j = i;
+        while j > 0 && entries[j - 1][0] > entry[0] {
+            entries[j] = entries[j - 1];
+            j -= 1;
+        }
+        entries[j] = entry;
+    }
 }
 
 /// Maps every position index to the smallest index with bit-identical coordinates, so that
@@ -548,7 +568,7 @@ fn chain_polylines(
 mod tests {
     use glam::Vec3;
 
-    use super::weld_identical_positions;
+    use super::{sort_by_far_end, weld_identical_positions};
 
     /// Against the definition: the smallest index with bit-identical coordinates, +0.0 and
     /// -0.0 alike, over positions drawn from a handful of values so that most repeat.
@@ -569,6 +589,34 @@ mod tests {
                 .map(|i| (0..=i).find(|&j| same(positions[j], positions[i])).unwrap() as u32)
                 .collect();
             assert_eq!(weld_identical_positions(&positions), want, "{n} positions");
+        }
+    }
+
+    /// A vertex's entries come in triangle order; sorting them by the far end alone must give
+    /// the full sort, below and above the insertion-sort limit, with many repeated far ends.
+    #[test]
+    fn far_end_sort_equals_the_full_sort_of_entries_in_triangle_order() {
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = |m: u64| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x % m) as u32
+        };
+        for len in 0..70 {
+            for _ in 0..20 {
+                let mut triangle = 0;
+                let mut entries: Vec<[u32; 2]> = (0..len)
+                    .map(|_| {
+                        triangle += 1 + next(3);
+                        [next(8), triangle]
+                    })
+                    .collect();
+                let mut want = entries.clone();
+                want.sort_unstable();
+                sort_by_far_end(&mut entries);
+                assert_eq!(entries, want, "{len} entries");
+            }
         }
     }
 }
