@@ -200,6 +200,18 @@ pub(crate) struct EntityTrees {
 /// already good merge partners: against the search over 6, a million-triangle torus builds in
 /// 4 % less time with queries within 1 % (nearest face −0.2 %, rays +0.9 % instructions), and
 /// the CAD plate's queries take 5–6 % fewer instructions. A search over 14 was worse on both.
+/// Build preset for the edge and vertex trees: [`mesh_build_params`] without the reinsertion
+/// pass. Points and short segments in Morton order already make trees that reinsertion barely
+/// improves: on the 100k torus (45 000 vertex entities, 69 000 feature segments) it cost 6 % of
+/// the mesh build and changed the default request's picks by 0.1–0.4 % of their instructions
+/// (fewer without it).
+fn feature_build_params() -> BvhBuildParams {
+    BvhBuildParams {
+        reinsertion_batch_ratio: 0.0,
+        ..mesh_build_params()
+    }
+}
+
 fn mesh_build_params() -> BvhBuildParams {
     BvhBuildParams {
         ploc_search_distance: obvhs::ploc::PlocSearchDistance::VeryLow,
@@ -265,13 +277,13 @@ impl EntityTrees {
         builder
             .boxes
             .extend(segments.iter().map(|s| aabb_of(&[p(s.a), p(s.b)])));
-        let (edges, order) = WideTree::build_with(&mut builder, mesh_build_params());
+        let (edges, order) = WideTree::build_with(&mut builder, feature_build_params());
         let edge_segments: Vec<SegmentRef> = order.iter().map(|&k| segments[k as usize]).collect();
 
         builder
             .boxes
             .extend(topology.vertices.iter().map(|&v| aabb_of(&[p(v)])));
-        let (vertices, order) = WideTree::build_with(&mut builder, mesh_build_params());
+        let (vertices, order) = WideTree::build_with(&mut builder, feature_build_params());
         let vertex_points: Vec<u32> = order
             .iter()
             .map(|&k| topology.vertices[k as usize])
