@@ -73,20 +73,8 @@ impl Topology {
         };
 
         let vertices = match desc.vertices {
-            Some(v) => {
-                let mut v: Vec<u32> = v.iter().map(|&i| weld[i as usize]).collect();
-                v.sort_unstable();
-                v.dedup();
-                v
-            }
+            Some(v) => sorted_unique(v.iter().map(|&i| weld[i as usize]), positions.len()),
             None => {
-                let mut v = chain_breaks;
-                if desc.edges.is_some() {
-                    for e in 0..edge_offsets.len().saturating_sub(1) {
-                        v.push(weld[edge_points[edge_offsets[e] as usize] as usize]);
-                        v.push(weld[edge_points[edge_offsets[e + 1] as usize - 1] as usize]);
-                    }
-                }
                 let mut used = vec![false; positions.len()];
                 for tri in triangles {
                     for &i in tri {
@@ -96,14 +84,22 @@ impl Topology {
                 for &i in &edge_points {
                     used[weld[i as usize] as usize] = true;
                 }
-                for (i, &w) in weld.iter().enumerate() {
-                    if w as usize == i && !used[i] {
-                        v.push(i as u32);
+                let unused = weld
+                    .iter()
+                    .enumerate()
+                    .filter(|&(i, &w)| w as usize == i && !used[i])
+                    .map(|(i, _)| i as u32);
+                let mut ends = Vec::new();
+                if desc.edges.is_some() {
+                    for e in 0..edge_offsets.len().saturating_sub(1) {
+                        ends.push(weld[edge_points[edge_offsets[e] as usize] as usize]);
+                        ends.push(weld[edge_points[edge_offsets[e + 1] as usize - 1] as usize]);
                     }
                 }
-                v.sort_unstable();
-                v.dedup();
-                v
+                sorted_unique(
+                    chain_breaks.into_iter().chain(ends).chain(unused),
+                    positions.len(),
+                )
             }
         };
 
@@ -450,6 +446,27 @@ fn derive_faces(
     (faces, next_face as usize)
 }
 
+/// The distinct values of `ids` (each below `bound`), ascending: by marking, which is linear
+/// where a sort of all of them is not (a position index per feature-segment end, twice the
+/// segment count, on meshes with many feature edges).
+fn sorted_unique(ids: impl Iterator<Item = u32>, bound: usize) -> Vec<u32> {
+    let mut marked = vec![false; bound];
+    let mut count = 0;
+    for id in ids {
+        let seen = std::mem::replace(&mut marked[id as usize], true);
+        count += usize::from(!seen);
+    }
+    let mut out = Vec::with_capacity(count);
+    out.extend(
+        marked
+            .iter()
+            .enumerate()
+            .filter(|&(_, &m)| m)
+            .map(|(i, _)| i as u32),
+    );
+    out
+}
+
 /// Chains feature segments into polylines. Chains break at junctions (degree ≠ 2) and at turns
 /// sharper than the feature angle; the break points are returned as derived vertices.
 fn chain_polylines(
@@ -464,9 +481,7 @@ fn chain_polylines(
         return (offsets, points, breaks);
     }
     // Compressed adjacency: for each welded vertex, the segments touching it.
-    let mut verts: Vec<u32> = segments.iter().flat_map(|&(a, b)| [a, b]).collect();
-    verts.sort_unstable();
-    verts.dedup();
+    let verts = sorted_unique(segments.iter().flat_map(|&(a, b)| [a, b]), positions.len());
     // Slot of each endpoint by direct lookup: a binary search over the endpoints per step cost
     // more than the rest of the chaining on meshes with many feature edges.
     let mut slots = vec![u32::MAX; positions.len()];
