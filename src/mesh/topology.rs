@@ -150,22 +150,23 @@ impl HalfEdges {
         self.entries.is_empty()
     }
 
-    /// Each edge once, ordered by its ends, with the entries `[hi, triangle]` of the
-    /// triangles that have it (in triangle order).
-    fn edges(&self) -> impl Iterator<Item = (u32, u32, &[[u32; 2]])> {
-        self.start
-            .windows(2)
-            .enumerate()
-            .flat_map(move |(lo, range)| {
-                let mut rest = &self.entries[range[0] as usize..range[1] as usize];
-                std::iter::from_fn(move || {
-                    let hi = rest.first()?[0];
-                    let n = rest.iter().take_while(|e| e[0] == hi).count();
-                    let (sharing, tail) = rest.split_at(n);
-                    rest = tail;
-                    Some((lo as u32, hi, sharing))
-                })
-            })
+    /// Calls `f(lo, hi, sharing)` for each edge once, ordered by its ends, with the entries
+    /// `[hi, triangle]` of the triangles that have it (in triangle order). A plain loop: the
+    /// same walk as a chain of iterator adapters took three times the instructions.
+    fn for_each_edge(&self, mut f: impl FnMut(u32, u32, &[[u32; 2]])) {
+        for (lo, range) in self.start.windows(2).enumerate() {
+            let entries = &self.entries[range[0] as usize..range[1] as usize];
+            let mut k = 0;
+            while k < entries.len() {
+                let hi = entries[k][0];
+                let mut end = k + 1;
+                while end < entries.len() && entries[end][0] == hi {
+                    end += 1;
+                }
+                f(lo as u32, hi, &entries[k..end]);
+                k = end;
+            }
+        }
     }
 }
 
@@ -338,8 +339,8 @@ struct EdgeScan {
 
 /// One pass over the welded edges for everything derived from them: whether the mesh is
 /// closed, the triangle adjacency that face derivation grows regions over (unless `face_ids`
-/// are given) and the feature segments (when `cos_feature` is given). A pass per purpose cost
-/// about 40 instructions per edge each, three million edges at a million triangles.
+/// are given) and the feature segments (when `cos_feature` is given): a million and a half
+/// edges at a million triangles, walked once instead of once per purpose.
 ///
 /// Feature edges are boundaries, non-manifold edges, edges between different explicit faces,
 /// and edges with a dihedral angle above the feature angle.
@@ -364,42 +365,47 @@ fn scan_edges(
     };
     let mut closed = !half_edges.is_empty();
     let mut feature_segments = Vec::new();
-    for (lo, hi, sharing) in half_edges.edges() {
+    let live = |t: u32| !degenerate[t as usize];
+    half_edges.for_each_edge(|lo, hi, sharing| {
         closed &= sharing.len() % 2 == 0;
+        // The two live triangles of a manifold edge, if that is what it has.
+        let pair = match *sharing {
+            [[_, t0], [_, t1]] if live(t0) && live(t1) => Some((t0, t1)),
+            _ => None,
+        };
         if want_neighbours {
-            if let [[_, t0], [_, t1]] = *sharing {
-                if !degenerate[t0 as usize] && !degenerate[t1 as usize] {
-                    for (a, b) in [(t0, t1), (t1, t0)] {
-                        let slot = &mut fill[a as usize];
-                        if *slot < 3 {
-                            neighbours[a as usize][*slot as usize] = b;
-                            *slot += 1;
-                        }
+            if let Some((t0, t1)) = pair {
+                for (a, b) in [(t0, t1), (t1, t0)] {
+                    let slot = &mut fill[a as usize];
+                    if *slot < 3 {
+                        neighbours[a as usize][*slot as usize] = b;
+                        *slot += 1;
                     }
                 }
             }
         }
         let Some(cos_feature) = cos_feature else {
-            continue;
+            return;
         };
-        let mut live = sharing
-            .iter()
-            .map(|e| e[1])
-            .filter(|&t| !degenerate[t as usize]);
-        let (first, second, more) = (live.next(), live.next(), live.next().is_some());
-        let feature = match (first, second, more) {
-            (None, _, _) => false,
-            (Some(t0), Some(t1), false) => {
-                let (t0, t1) = (t0 as usize, t1 as usize);
-                face_ids.is_some_and(|f| f[t0] != f[t1])
-                    || normals[t0].dot(normals[t1]) < cos_feature
+        let dihedral_feature = |t0: u32, t1: u32| {
+            let (t0, t1) = (t0 as usize, t1 as usize);
+            face_ids.is_some_and(|f| f[t0] != f[t1]) || normals[t0].dot(normals[t1]) < cos_feature
+        };
+        let feature = match pair {
+            Some((t0, t1)) => dihedral_feature(t0, t1),
+            None => {
+                let mut alive = sharing.iter().map(|e| e[1]).filter(|&t| live(t));
+                match (alive.next(), alive.next(), alive.next().is_some()) {
+                    (None, _, _) => false,
+                    (Some(t0), Some(t1), false) => dihedral_feature(t0, t1),
+                    _ => true,
+                }
             }
-            _ => true,
         };
         if feature {
             feature_segments.push((lo, hi));
         }
-    }
+    });
     EdgeScan {
         closed,
         neighbours,
