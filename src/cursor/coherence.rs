@@ -296,13 +296,20 @@ impl Coherence {
             self.drop_zone(index);
             return None;
         }
-        let before = work(scratch);
         let zone = &mut self.zones[index];
         zone.commit = snapshot.commit_number();
         // A listed primitive is at least `d − moved` from the cursor: it can meet the region
         // only if that is at most r, and beat the best so far only if it is below its distance.
         // Its box (relative to the centre) gives a sharper test of both.
         let reach = r + moved + slack;
+        // The paper's neutral zone proper (a cursor hovering in empty space): no listed
+        // primitive within reach and no unlisted one either. Nothing of the kind meets the
+        // region, at no work; the bookkeeping below then reduces to crediting a search.
+        if r < unlisted && zone.near.first().is_none_or(|e| e.distance > reach) {
+            self.zone_saved[index] += self.search_work[index];
+            return Some(None);
+        }
+        let before = work(scratch);
         let cursor = position - zone.centre;
         let (region_lo, region_hi) = (
             frame.world_min - zone.centre - slack,
