@@ -619,3 +619,70 @@ fn one_cursor_on_two_scenes_keeps_them_apart() {
 fn a_zone_validated_after_an_edit_leaves_the_pick_objects_alone() {
     walk(12608488590850192344, DVec3::new(-3.0e7, 1.0e7, 2.0e6));
 }
+
+/// A cursor wandering slowly through closed objects and out again, the interior kind in the
+/// filter: the objects containing the cursor, which the cache keeps while no surface can lie
+/// between, follow every crossing; every step equals the brute-force pick, across zone
+/// re-measurements and edits of an object far away.
+#[test]
+fn interior_hits_follow_a_cursor_in_and_out_of_closed_objects() {
+    let b = box_mesh(DVec3::ZERO, DVec3::ONE);
+    let mut scene = Scene::new();
+    let mesh = scene.add_mesh(&b.desc()).unwrap();
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    scene
+        .add_object(
+            mesh,
+            DAffine3::from_translation(DVec3::new(2.5, 0.0, 0.0)),
+            0,
+        )
+        .unwrap();
+    let far = scene
+        .add_object(
+            mesh,
+            DAffine3::from_translation(DVec3::new(0.0, 9.0, 0.0)),
+            0,
+        )
+        .unwrap();
+    let mut snapshot = scene.commit();
+    let request = PickRequest {
+        pick_distance: 0.02,
+        ..PickRequest::default()
+    };
+    let mut cached = Cursor::new(request).unwrap();
+    let mut rng = Rng::new(0x1de5_1de5);
+    let mut position = DVec3::new(-0.4, 0.5, 0.5);
+    let mut direction = 1.0;
+    let (mut inside, mut outside) = (0, 0);
+    for step in 0..4000 {
+        if position.x > 4.0 || position.x < -0.5 {
+            direction = -direction;
+        }
+        position.x += direction * 0.004;
+        position.y = (position.y + rng.range(-0.002, 0.002)).clamp(0.1, 0.9);
+        position.z = (position.z + rng.range(-0.002, 0.002)).clamp(0.1, 0.9);
+        if step % 250 == 249 {
+            let t = DAffine3::from_translation(DVec3::new(rng.range(-1.0, 1.0), 9.0, 0.0));
+            scene.set_transform(far, t).unwrap();
+            snapshot = scene.commit();
+        }
+        let got = cached.pick(&snapshot, position).unwrap();
+        let want = oracle::pick(&snapshot, &request, position).unwrap();
+        assert_same_hit(
+            got.as_ref(),
+            want.as_ref(),
+            &format!("step {step} at {position}"),
+        );
+        match got.map(|h| h.kind) {
+            Some(EntityKind::Interior) => inside += 1,
+            None => outside += 1,
+            _ => {}
+        }
+    }
+    // Both boxes crossed many times, most of the path away from any surface.
+    assert!(
+        inside > 1000 && outside > 1000,
+        "{inside} inside, {outside} outside"
+    );
+    assert!(cached.stats().cache_hits > 2000, "{:?}", cached.stats());
+}
