@@ -121,6 +121,11 @@ pub(crate) struct Coherence {
     /// zone that was current when they were computed where no face lies (it cannot cross a
     /// surface there).
     inside: Option<(u64, Vec<u32>)>,
+    /// Where that set was still known when the face zone it belonged to was dropped in this
+    /// pick, so that the zone measured next at the same position takes it over.
+    inside_known_at: Option<DVec3>,
+    /// The work (see [`work`]) of the last computation of that set.
+    inside_work: f64,
     winner: Option<Winner>,
     last_position: Option<DVec3>,
     step_estimate: Option<f64>,
@@ -253,7 +258,7 @@ impl Coherence {
         let moved = zone.centre.distance(frame.position);
         // Out of the zone (a jump, a sweep): dropped without the finer tests below.
         if moved >= zone.clearance {
-            self.drop_zone(index);
+            self.drop_zone(index, frame.position, snapshot);
             return None;
         }
         self.zone_answer_near(kind, moved, snapshot, request, frame, frames, scratch)
@@ -293,7 +298,7 @@ impl Coherence {
                 self.ball_check == zone.objects
             });
         if !valid {
-            self.drop_zone(index);
+            self.drop_zone(index, frame.position, snapshot);
             return None;
         }
         let zone = &mut self.zones[index];
@@ -348,7 +353,7 @@ impl Coherence {
         let decided =
             r < unlisted || best.is_some_and(|b| b.hit.distance * (1.0 + 1e-9) < unlisted);
         if !decided {
-            self.drop_zone(index);
+            self.drop_zone(index, frame.position, snapshot);
             return None;
         }
         let answer_work = work(scratch) - before;
@@ -357,14 +362,32 @@ impl Coherence {
         // answer costs more than a search would, the zone goes (this answer still stands) and
         // the next pick searches and re-measures where the cursor is.
         if self.search_work[index] > 0.0 && answer_work > self.search_work[index] {
-            self.drop_zone(index);
+            self.drop_zone(index, frame.position, snapshot);
         }
         Some(best)
     }
 
-    /// Forgets a zone; one that saved less work than its measurement cost lengthens the
-    /// back-off, one that paid resets it.
-    fn drop_zone(&mut self, index: usize) {
+    /// Whether the objects containing the cursor are known at `position` from the set kept
+    /// for the current face zone: the zone holds in this snapshot and `position` lies in its
+    /// empty ball, where the set was found (no surface lies between).
+    fn inside_known(&self, position: DVec3, snapshot: &Snapshot) -> bool {
+        let z = &self.zones[2];
+        let empty = z.near.first().map_or(z.clearance, |e| e.distance);
+        z.live
+            && z.commit == snapshot.commit_number()
+            && matches!(&self.inside, Some((s, _)) if *s == self.face_zone_stamp)
+            && z.centre.distance(position) + zone_slack(z, position, snapshot) < empty
+    }
+
+    /// Forgets a zone (the cursor is at `position`); one that saved less work than its
+    /// measurement cost lengthens the back-off, one that paid resets it. A face zone dropped
+    /// where the objects containing the cursor are known hands that set to the zone measured
+    /// next at the same position: a hovering cursor then leaves one zone for the next without
+    /// casting the is-inside rays again.
+    fn drop_zone(&mut self, index: usize, position: DVec3, snapshot: &Snapshot) {
+        if index == 2 && self.inside_known(position, snapshot) {
+            self.inside_known_at = Some(position);
+        }
         let zone = &mut self.zones[index];
         if zone.live {
             zone.live = false;
@@ -455,6 +478,12 @@ impl Coherence {
                 commit: snapshot.commit_number(),
                 cost: work(scratch) - before + MEASURE_OVERHEAD,
             };
+            // Known at this zone's centre, so in all of its empty ball.
+            if index == 2 && self.inside_known_at == Some(position) {
+                if let Some((stamp, _)) = &mut self.inside {
+                    *stamp = self.face_zone_stamp;
+                }
+            }
         } else {
             self.zones[index].near = near;
             self.back_off(index);
@@ -566,6 +595,7 @@ impl Coherence {
             self.scene = Some(snapshot.scene_serial());
         }
         let h = request.pick_distance;
+        self.inside_known_at = None;
         // The first pick (after creation, a reset or a change of request or scene) is
         // treated as a jump: nothing says the cursor will move coherently, and a cursor reset
         // before every pick (a fresh pick through the C ABI) would otherwise measure zones at
@@ -746,9 +776,15 @@ impl Coherence {
             };
             let stamp = self.face_zone_stamp;
             let cached = matches!(&self.inside, Some((s, _)) if face_zone_holds && *s == stamp);
-            if !cached {
+            if cached {
+                // What the face zone saved here beyond its searches: the zone pays for its
+                // measurements with these too, so it is not backed off while it spares them.
+                self.zone_saved[2] += self.inside_work;
+            } else {
+                let before = work(scratch);
                 candidate_objects(snapshot, request, &frame, scratch);
                 let found = inside_objects(snapshot, &frame, scratch);
+                self.inside_work = work(scratch) - before;
                 // Kept only where it stays valid; elsewhere it serves this pick alone.
                 self.inside = Some((
                     if face_zone_holds {
