@@ -125,9 +125,6 @@ impl WideTree {
             let pad = pad * (1.0 + jitter);
             *b = Aabb::new(b.min - pad, b.max + pad);
         }
-        // obvhs's PLOC build and reinsertion, then our greedy collapse into wide nodes
-        // (`collapse`): no ray-octant child ordering (our traversals order children by
-        // distance) and no cost table.
         // Buffers too small for this tree are replaced by zeroed ones: the build's own writes
         // are then the first touch of their pages (growing them would write every node twice).
         let n = boxes.len();
@@ -135,6 +132,9 @@ impl WideTree {
             builder.ploc = PlocBuilder::with_capacity(n);
             builder.binary = Bvh2::zeroed(n);
         }
+        // obvhs's PLOC build and reinsertion, then our greedy collapse into wide nodes
+        // (`collapse`): no ray-octant child ordering (our traversals order children by
+        // distance) and no cost table.
         let binary = &mut builder.binary;
         let mut indices = std::mem::take(&mut binary.primitive_indices);
         indices.clear();
@@ -200,6 +200,13 @@ pub(crate) struct EntityTrees {
 /// already good merge partners: against the search over 6, a million-triangle torus builds in
 /// 4 % less time with queries within 1 % (nearest face −0.2 %, rays +0.9 % instructions), and
 /// the CAD plate's queries take 5–6 % fewer instructions. A search over 14 was worse on both.
+fn mesh_build_params() -> BvhBuildParams {
+    BvhBuildParams {
+        ploc_search_distance: obvhs::ploc::PlocSearchDistance::VeryLow,
+        ..BvhBuildParams::fast_build()
+    }
+}
+
 /// Build preset for the edge and vertex trees: [`mesh_build_params`] without the reinsertion
 /// pass. Points and short segments in Morton order already make trees that reinsertion barely
 /// improves: on the 100k torus (45 000 vertex entities, 69 000 feature segments) it cost 6 % of
@@ -209,13 +216,6 @@ fn feature_build_params() -> BvhBuildParams {
     BvhBuildParams {
         reinsertion_batch_ratio: 0.0,
         ..mesh_build_params()
-    }
-}
-
-fn mesh_build_params() -> BvhBuildParams {
-    BvhBuildParams {
-        ploc_search_distance: obvhs::ploc::PlocSearchDistance::VeryLow,
-        ..BvhBuildParams::fast_build()
     }
 }
 
