@@ -408,22 +408,29 @@ fn a_sliver_is_found_at_its_distance() {
     }
 }
 
+/// A scene of unit boxes (one shared closed mesh) with their lower corners at `corners`, and
+/// the boxes' object ids in that order.
+fn unit_boxes_at(corners: &[DVec3]) -> (Scene, Vec<pickcube::ObjectId>) {
+    let b = box_mesh(DVec3::ZERO, DVec3::ONE);
+    let mut scene = Scene::new();
+    let mesh = scene.add_mesh(&b.desc()).unwrap();
+    let ids = corners
+        .iter()
+        .map(|&c| {
+            scene
+                .add_object(mesh, DAffine3::from_translation(c), 0)
+                .unwrap()
+        })
+        .collect();
+    (scene, ids)
+}
+
 /// Hovering in empty space between objects (inside the box around all of them, so the
 /// object tree does not end the search at its root): after the first pick every search is
 /// skipped.
 #[test]
 fn hovering_in_empty_space_costs_no_tree_search() {
-    let b = box_mesh(DVec3::ZERO, DVec3::ONE);
-    let mut scene = Scene::new();
-    let mesh = scene.add_mesh(&b.desc()).unwrap();
-    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
-    scene
-        .add_object(
-            mesh,
-            DAffine3::from_translation(DVec3::new(0.0, 0.0, 3.0)),
-            0,
-        )
-        .unwrap();
+    let (mut scene, _) = unit_boxes_at(&[DVec3::ZERO, DVec3::new(0.0, 0.0, 3.0)]);
     let snapshot = scene.commit();
     let request = PickRequest {
         pick_distance: 0.02,
@@ -626,24 +633,12 @@ fn a_zone_validated_after_an_edit_leaves_the_pick_objects_alone() {
 /// re-measurements and edits of an object far away.
 #[test]
 fn interior_hits_follow_a_cursor_in_and_out_of_closed_objects() {
-    let b = box_mesh(DVec3::ZERO, DVec3::ONE);
-    let mut scene = Scene::new();
-    let mesh = scene.add_mesh(&b.desc()).unwrap();
-    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
-    scene
-        .add_object(
-            mesh,
-            DAffine3::from_translation(DVec3::new(2.5, 0.0, 0.0)),
-            0,
-        )
-        .unwrap();
-    let far = scene
-        .add_object(
-            mesh,
-            DAffine3::from_translation(DVec3::new(0.0, 9.0, 0.0)),
-            0,
-        )
-        .unwrap();
+    let (mut scene, ids) = unit_boxes_at(&[
+        DVec3::ZERO,
+        DVec3::new(2.5, 0.0, 0.0),
+        DVec3::new(0.0, 9.0, 0.0),
+    ]);
+    let far = ids[2];
     let mut snapshot = scene.commit();
     let request = PickRequest {
         pick_distance: 0.02,
