@@ -588,7 +588,9 @@ impl Coherence {
         cache_hits: &mut u64,
     ) -> Result<Option<Hit>> {
         check_position(position, "pick")?;
-        request.validate()?;
+        // `request` is the cursor's, validated when it was set (`Cursor::new`,
+        // `Cursor::set_request`): not validated again at every pick.
+        debug_assert!(request.validate().is_ok());
         if self.request != Some(*request) || self.scene != Some(snapshot.scene_serial()) {
             *self = Coherence::default();
             self.request = Some(*request);
