@@ -121,9 +121,10 @@ pub(crate) struct Coherence {
     /// zone that was current when they were computed where no face lies (it cannot cross a
     /// surface there).
     inside: Option<(u64, Vec<u32>)>,
-    /// Where that set was still known when the face zone it belonged to was dropped in this
-    /// pick, so that the zone measured next at the same position takes it over.
-    inside_known_at: Option<DVec3>,
+    /// Whether that set was still known at the cursor when the face zone it belonged to was
+    /// dropped in this pick, so that the zone measured next, at the same position, takes it
+    /// over.
+    inside_carried: bool,
     /// The work (see [`work`]) of the last computation of that set.
     inside_work: f64,
     winner: Option<Winner>,
@@ -367,16 +368,22 @@ impl Coherence {
         Some(best)
     }
 
+    /// Whether `position` lies in the live face zone's empty ball: out to its nearest listed
+    /// face (or its clearance) no surface lies, so every position in it is inside the same
+    /// objects.
+    fn in_face_zone_ball(&self, position: DVec3, snapshot: &Snapshot) -> bool {
+        let z = &self.zones[2];
+        let empty = z.near.first().map_or(z.clearance, |e| e.distance);
+        z.live && z.centre.distance(position) + zone_slack(z, position, snapshot) < empty
+    }
+
     /// Whether the objects containing the cursor are known at `position` from the set kept
     /// for the current face zone: the zone holds in this snapshot and `position` lies in its
     /// empty ball, where the set was found (no surface lies between).
     fn inside_known(&self, position: DVec3, snapshot: &Snapshot) -> bool {
-        let z = &self.zones[2];
-        let empty = z.near.first().map_or(z.clearance, |e| e.distance);
-        z.live
-            && z.commit == snapshot.commit_number()
+        self.zones[2].commit == snapshot.commit_number()
             && matches!(&self.inside, Some((s, _)) if *s == self.face_zone_stamp)
-            && z.centre.distance(position) + zone_slack(z, position, snapshot) < empty
+            && self.in_face_zone_ball(position, snapshot)
     }
 
     /// Forgets a zone (the cursor is at `position`); one that saved less work than its
@@ -386,7 +393,7 @@ impl Coherence {
     /// casting the is-inside rays again.
     fn drop_zone(&mut self, index: usize, position: DVec3, snapshot: &Snapshot) {
         if index == 2 && self.inside_known(position, snapshot) {
-            self.inside_known_at = Some(position);
+            self.inside_carried = true;
         }
         let zone = &mut self.zones[index];
         if zone.live {
@@ -479,7 +486,7 @@ impl Coherence {
                 cost: work(scratch) - before + MEASURE_OVERHEAD,
             };
             // Known at this zone's centre, so in all of its empty ball.
-            if index == 2 && self.inside_known_at == Some(position) {
+            if index == 2 && self.inside_carried {
                 if let Some((stamp, _)) = &mut self.inside {
                     *stamp = self.face_zone_stamp;
                 }
@@ -597,7 +604,7 @@ impl Coherence {
             self.scene = Some(snapshot.scene_serial());
         }
         let h = request.pick_distance;
-        self.inside_known_at = None;
+        self.inside_carried = false;
         // The first pick (after creation, a reset or a change of request or scene) is
         // treated as a jump: nothing says the cursor will move coherently, and a cursor reset
         // before every pick (a fresh pick through the C ABI) would otherwise measure zones at
@@ -771,11 +778,8 @@ impl Coherence {
             // The set of objects containing the cursor only changes when it crosses a surface.
             // The face zone's ball out to its nearest listed face holds no surface, so every
             // position in it is inside the same objects.
-            let face_zone_holds = request.filter.contains(EntityKind::Face) && {
-                let z = &self.zones[2];
-                let empty = z.near.first().map_or(z.clearance, |e| e.distance);
-                z.live && z.centre.distance(position) + zone_slack(z, position, snapshot) < empty
-            };
+            let face_zone_holds = request.filter.contains(EntityKind::Face)
+                && self.in_face_zone_ball(position, snapshot);
             let stamp = self.face_zone_stamp;
             let cached = matches!(&self.inside, Some((s, _)) if face_zone_holds && *s == stamp);
             if cached {
