@@ -51,9 +51,14 @@ use crate::query::{
 };
 use crate::scene::{ObjectId, Snapshot};
 
-/// Zones are searched up to `r + max(CAP_STEPS × recent step, CAP_MIN × h)`. The search is a
-/// nearest-primitives search, so a generous cap costs nothing when something is close and
-/// makes the zone last when nothing is.
+/// Zones are searched up to `r + max(CAP_STEPS × recent step, CAP_MIN × h)` after a search
+/// that found something, and up to `r + CAP_MIN × h` after one that found nothing. The search
+/// is a nearest-primitives search, so a generous cap costs nothing when the listed primitives
+/// are close. When nothing meets the region (a cursor hovering in empty space) the zone only
+/// needs to clear the region for a while, and a generous cap costs dearly where surfaces lie
+/// just inside it: the search walks across them to list `K` of them, for a zone that would
+/// have held as long with none listed (1M torus, hover in the hole: 20 000 instructions per
+/// measurement; 14 % fewer instructions per pick with the short cap, see docs/PERFORMANCE.md).
 const CAP_STEPS: f64 = 64.0;
 const CAP_MIN: f64 = 8.0;
 
@@ -434,7 +439,10 @@ impl Coherence {
         let h = request.pick_distance;
         let r = circumradius(request);
         let step = self.step_estimate.unwrap_or(h * 0.25);
-        let mut cap = r + (CAP_STEPS * step).max(CAP_MIN * h);
+        let mut cap = match best {
+            Some(_) => r + (CAP_STEPS * step).max(CAP_MIN * h),
+            None => r + CAP_MIN * h,
+        };
         // The kind's last measurement (a zone's cost is set when it is measured), in this
         // snapshot, found `ZONE_PRIMITIVES + 1`
         // primitives within its clearance of its centre (or everything within it): they are
