@@ -472,20 +472,23 @@ fn larger(a: f32, b: f32) -> f32 {
     if a > b { a } else { b }
 }
 
-/// The squared world distance bound (before the rounding allowance) from the cursor to each
+/// The squared world distance bound (with its rounding allowance) from the cursor to each
 /// of a node's eight child boxes, `f32::INFINITY` for children that miss the region (empty
-/// children get arbitrary values: the walk masks them out). The child boxes are decoded as `p + extent × q` exactly as obvhs's
-/// `child_aabb` does, so they contain the exact boxes; the slack covers the rest.
+/// children get arbitrary values: the walk masks them out).
+///
+/// The child boxes are decoded as obvhs's `child_aabb` does, `p + extent × q`, but relative to
+/// the cursor: `(p − cursor ∓ slack) + extent × q`, once per node for the first term, so each
+/// plane costs a multiply and an add and the distance and overlap tests need no further
+/// subtraction (the region's box relative to the cursor is a per-query constant). `extent` is
+/// a power of two and `q` a byte, so `extent × q` is exact; the two remaining roundings are of
+/// terms within a few times the magnitudes the slack is proportioned to (`|p|` plus the mesh
+/// extent, at a million times `f32`'s epsilon), so the boxes still contain the exact ones.
 #[inline(always)]
 fn region_bounds8(node: &CwBvhNode, q: &RegionQuery) -> [f32; 8] {
     let extent = node.compute_extent();
-    let slack = Vec4::splat(q.slack);
-    let splat3 = |v: Vec3A| (Vec4::splat(v.x), Vec4::splat(v.y), Vec4::splat(v.z));
-    let (px, py, pz) = splat3(node.p.into());
-    let (ex, ey, ez) = splat3(extent);
-    let (cx, cy, cz) = splat3(q.p);
-    let (lo_x, lo_y, lo_z) = splat3(q.lo);
-    let (hi_x, hi_y, hi_z) = splat3(q.hi);
+    let origin = Vec3A::from(node.p) - q.p;
+    let (near, far) = (origin - q.slack, origin + q.slack);
+    let (lo, hi) = (q.lo - q.p, q.hi - q.p);
     let planes = [
         lanes_f32(&node.child_min_x),
         lanes_f32(&node.child_max_x),
@@ -498,23 +501,23 @@ fn region_bounds8(node: &CwBvhNode, q: &RegionQuery) -> [f32; 8] {
     // Lanes 0..4 and 4..8 as two SSE-width vectors (glam's `Vec4` is one register).
     for h in 0..2 {
         let lane = |k: usize| Vec4::from_slice(&planes[k][4 * h..]);
-        let lx = px + ex * lane(0) - slack;
-        let hx = px + ex * lane(1) + slack;
-        let ly = py + ey * lane(2) - slack;
-        let hy = py + ey * lane(3) + slack;
-        let lz = pz + ez * lane(4) - slack;
-        let hz = pz + ez * lane(5) + slack;
-        let meets = lx.cmple(hi_x)
-            & lo_x.cmple(hx)
-            & ly.cmple(hi_y)
-            & lo_y.cmple(hy)
-            & lz.cmple(hi_z)
-            & lo_z.cmple(hz);
-        let dx = (lx - cx).max(Vec4::ZERO).max(cx - hx);
-        let dy = (ly - cy).max(Vec4::ZERO).max(cy - hy);
-        let dz = (lz - cz).max(Vec4::ZERO).max(cz - hz);
-        let d2 = (dx * dx + dy * dy + dz * dz) * Vec4::splat(q.scale_sq);
-        Vec4::select(meets, d2, Vec4::INFINITY).write_to_slice(&mut out[4 * h..]);
+        // One axis: the child boxes' planes relative to the cursor, whether they meet the
+        // region's, and the distance from the cursor to the slab (zero inside it).
+        let axis = |a: usize| {
+            let e = Vec4::splat(extent[a]);
+            let low = e * lane(2 * a) + Vec4::splat(near[a]);
+            let high = e * lane(2 * a + 1) + Vec4::splat(far[a]);
+            let meets = low.cmple(Vec4::splat(hi[a])) & Vec4::splat(lo[a]).cmple(high);
+            let d = low.max(Vec4::ZERO).max(-high);
+            (meets, d * d)
+        };
+        let (mx, dx) = axis(0);
+        let (my, dy) = axis(1);
+        let (mz, dz) = axis(2);
+        // Scaled down by 1e-5, far above the f32 rounding of the three products and two sums
+        // (and of the scale's own product), so the bound stays below the exact one.
+        let d2 = (dx + dy + dz) * Vec4::splat(q.scale_sq * (1.0 - 1e-5));
+        Vec4::select(mx & my & mz, d2, Vec4::INFINITY).write_to_slice(&mut out[4 * h..]);
     }
     out
 }
@@ -709,9 +712,7 @@ impl WideTree {
             root_bound,
             best,
             counters,
-            // f32 rounding of the three products and two sums is far below 1e-5 (and the
-            // product's own rounding far below the rest of that allowance).
-            |node| region_bounds8(node, q).map(|b| b * (1.0 - 1e-5)),
+            |node| region_bounds8(node, q),
             leaf,
         );
     }
@@ -836,6 +837,10 @@ impl WideTree {
         // through the stack.
         let mut next = Some((0, 0, root_bound));
         let mut children: [(f32, u32, u32); 8] = [(0.0, 0, 0); 8];
+        // `*best` rounded up to `f32`, at most f32::MAX so infinite bounds never pass even when
+        // nothing is found yet; only a leaf changes `*best`, so it is rounded again after each.
+        let limit_of = |best: f64| Vec4::splat(f32_at_least(best).min(f32::MAX));
+        let mut limit = limit_of(*best);
         while let Some((id, count, entry_bound)) = next
             .take()
             .or_else(|| stack.pop().map(|(id, count, b)| (id, count, f64::from(b))))
@@ -846,14 +851,13 @@ impl WideTree {
             if id & LEAF != 0 {
                 counters.exact_tests += count as u64;
                 leaf((id & !LEAF) as usize, count as usize, best);
+                limit = limit_of(*best);
                 continue;
             }
             let node = &self.nodes[id as usize];
             let (children_present, present) = child_mask(node);
             counters.nodes_visited += u64::from(present);
             let bounds = node_bounds(node);
-            // At most f32::MAX, so infinite bounds never pass even when nothing is found yet.
-            let limit = Vec4::splat(f32_at_least(*best).min(f32::MAX));
             let low = Vec4::from_slice(&bounds[..4]).cmple(limit).bitmask();
             let high = Vec4::from_slice(&bounds[4..]).cmple(limit).bitmask();
             let mut survivors = (low | high << 4) & children_present;
@@ -1335,6 +1339,167 @@ mod wide_tree_tests {
             .map(|c| 1 + depth(tree, n.child_node_index(c) as usize))
             .max()
             .unwrap_or(1)
+    }
+
+    #[test]
+    fn region_walk_bounds_are_lower_bounds_and_culling_keeps_every_box_meeting_the_region() {
+        // Boxes scattered far from the origin (so the f32 roundings of the node origins and of
+        // the cursor matter); cursors and regions around them. For a box that meets a region,
+        // a walk pruned at the exact squared distance from the cursor to that box must still
+        // reach it: every node bound on its way is at most that distance, and no node on its
+        // way is culled as missing the region.
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let offset = DVec3::new(1000.0, -500.0, 3.0);
+        let boxes: Vec<(DVec3, DVec3)> = (0..3000)
+            .map(|_| {
+                let lo = offset + DVec3::new(next(), next(), next()) * 10.0;
+                (lo, lo + DVec3::new(next(), next(), next()) * 0.05)
+            })
+            .collect();
+        let f32_boxes = boxes
+            .iter()
+            .map(|&(lo, hi)| outward_f32_box(lo, hi))
+            .collect();
+        let (tree, order) = WideTree::build(f32_boxes, mesh_build_params());
+        let mut slot_of = vec![0usize; boxes.len()];
+        for (slot, &primitive) in order.iter().enumerate() {
+            slot_of[primitive as usize] = slot;
+        }
+        let mut checked = 0;
+        for _ in 0..300 {
+            let p = offset + DVec3::new(next(), next(), next()) * 10.0;
+            let h = 0.05 + next() * 0.8;
+            let (lo, hi) = outward_f32_box_fast(p - h, p + h);
+            let q = RegionQuery {
+                p: p.as_vec3a(),
+                lo,
+                hi,
+                slack: 1e-6 * (p.abs().max_element() as f32 + 10.0) + f32::MIN_POSITIVE,
+                scale_sq: 1.0 - 1e-6,
+            };
+            for (j, &(b_lo, b_hi)) in boxes.iter().enumerate() {
+                if !boxes_overlap(b_lo, b_hi, p - h, p + h) {
+                    continue;
+                }
+                let mut best = crate::geom::distance_squared_point_aabb(p, b_lo, b_hi);
+                let mut reached = false;
+                let mut counters = TraversalCounters::default();
+                tree.walk_region(&q, &mut best, &mut counters, |first, count, _| {
+                    reached |= (first..first + count).contains(&slot_of[j]);
+                });
+                assert!(
+                    reached,
+                    "box {j} meets the region around {p} but was not reached"
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked > 300, "only {checked} boxes met a region");
+    }
+
+    #[test]
+    fn region_bounds_of_wide_nodes_are_tight_lower_bounds() {
+        // Each lane of `region_bounds8` against the f64 squared distance from the cursor to the
+        // child box as obvhs decodes it (origin + extent × byte, exact in f64): never above it,
+        // within the slack's widening below it, and infinite exactly when the child box misses
+        // the region (up to the slack).
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let offset = DVec3::new(-2000.0, 700.0, 0.5);
+        let boxes = (0..2000)
+            .map(|_| {
+                let lo = offset + DVec3::new(next(), next(), next()) * 4.0;
+                outward_f32_box(lo, lo + DVec3::new(next(), next(), next()) * 0.1)
+            })
+            .collect();
+        let (tree, _) = WideTree::build(boxes, mesh_build_params());
+        let mut tested = 0;
+        for _ in 0..200 {
+            let p = offset + DVec3::new(next(), next(), next()) * 5.0 - 0.5;
+            let h = 0.02 + next();
+            let (lo, hi) = outward_f32_box_fast(p - h, p + h);
+            let slack = 1e-6 * (p.abs().max_element() as f32 + 4.0) + f32::MIN_POSITIVE;
+            let q = RegionQuery {
+                p: p.as_vec3a(),
+                lo,
+                hi,
+                slack,
+                scale_sq: 1.0,
+            };
+            let widen = 4.0 * f64::from(slack);
+            for node in &tree.nodes {
+                let bounds = region_bounds8(node, &q);
+                let extent = node.compute_extent().as_dvec3();
+                let origin = Vec3A::from(node.p).as_dvec3();
+                for (c, &bound) in bounds.iter().enumerate() {
+                    if node.is_child_empty(c) {
+                        continue;
+                    }
+                    let local = node.local_child_aabb(c);
+                    let b_lo = origin + local.min.as_dvec3() * extent;
+                    let b_hi = origin + local.max.as_dvec3() * extent;
+                    let exact = crate::geom::distance_squared_point_aabb(p, b_lo, b_hi);
+                    if boxes_overlap(b_lo, b_hi, p - h, p + h) {
+                        assert!(f64::from(bound) <= exact, "{bound} above {exact}");
+                        let gap = (exact.sqrt() - widen).max(0.0);
+                        assert!(
+                            f64::from(bound) >= gap * gap * (1.0 - 1e-4),
+                            "{bound} far below {exact}"
+                        );
+                        tested += 1;
+                    } else if !boxes_overlap(b_lo - widen, b_hi + widen, p - h, p + h) {
+                        assert!(
+                            bound.is_infinite(),
+                            "a child box missing the region got {bound}"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(tested > 1000, "only {tested} child boxes met a region");
+        // Regions that only touch a child box (the region's face on the box's): never culled.
+        for _ in 0..2000 {
+            let node = &tree.nodes[(next() * tree.nodes.len() as f64) as usize];
+            let c = (next() * 8.0) as usize;
+            if node.is_child_empty(c) {
+                continue;
+            }
+            let local = node.local_child_aabb(c);
+            let extent = node.compute_extent().as_dvec3();
+            let origin = Vec3A::from(node.p).as_dvec3();
+            let b_lo = origin + local.min.as_dvec3() * extent;
+            let b_hi = origin + local.max.as_dvec3() * extent;
+            let h = 0.05 + next();
+            let axis = (next() * 3.0) as usize;
+            let mut p = (b_lo + b_hi) * 0.5;
+            p[axis] = if next() < 0.5 {
+                b_lo[axis] - h
+            } else {
+                b_hi[axis] + h
+            };
+            let (lo, hi) = outward_f32_box_fast(p - h, p + h);
+            let q = RegionQuery {
+                p: p.as_vec3a(),
+                lo,
+                hi,
+                slack: 1e-6 * (p.abs().max_element() as f32 + 4.0) + f32::MIN_POSITIVE,
+                scale_sq: 1.0,
+            };
+            let bound = f64::from(region_bounds8(node, &q)[c]);
+            let exact = crate::geom::distance_squared_point_aabb(p, b_lo, b_hi);
+            assert!(bound <= exact, "touching child box: {bound} above {exact}");
+        }
     }
 
     #[test]
