@@ -147,6 +147,14 @@ fn sheet_with_cursors(request: PickRequest) -> (std::sync::Arc<Snapshot>, Cursor
 /// A dense grid surface so the cache has many entries; a slow sweep across it must reuse them.
 /// A 61 × 61 grid over the unit square, lifted into a gentle wave (2 cm high).
 fn wavy_sheet() -> std::sync::Arc<pickcube::Snapshot> {
+    let mut scene = Scene::new();
+    let mesh = add_wavy_sheet_mesh(&mut scene);
+    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    scene.commit()
+}
+
+/// The mesh of [`wavy_sheet`], added to `scene`.
+fn add_wavy_sheet_mesh(scene: &mut Scene) -> pickcube::MeshId {
     let n = 60u32;
     let mut positions = Vec::new();
     for j in 0..=n {
@@ -162,15 +170,12 @@ fn wavy_sheet() -> std::sync::Arc<pickcube::Snapshot> {
             triangles.extend([a, a + 1, a + n + 2, a, a + n + 2, a + n + 1]);
         }
     }
-    let mut scene = Scene::new();
-    let mesh = scene
+    scene
         .add_mesh(&MeshDesc::new(
             Positions::packed_f32(&positions),
             &triangles,
         ))
-        .unwrap();
-    scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
-    scene.commit()
+        .unwrap()
 }
 
 fn wave_height(x: f64, y: f64) -> f64 {
@@ -680,4 +685,64 @@ fn interior_hits_follow_a_cursor_in_and_out_of_closed_objects() {
         "{inside} inside, {outside} outside"
     );
     assert!(cached.stats().cache_hits > 2000, "{:?}", cached.stats());
+}
+
+#[test]
+fn a_cursor_whose_request_changes_mid_path_picks_what_a_fresh_cursor_picks() {
+    // The cache belongs to one request: `set_request` with new settings must drop it (zones
+    // list the primitives of the objects the request's mask shows, and the inside set is the
+    // request's too), and the same settings again may keep it. Two copies of the wavy sheet,
+    // 4 mm apart, shown to different masks.
+    let mut scene = Scene::new();
+    let mesh = add_wavy_sheet_mesh(&mut scene);
+    let low = scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+    let high = scene
+        .add_object(
+            mesh,
+            DAffine3::from_translation(DVec3::new(0.0, 0.0, 0.004)),
+            0,
+        )
+        .unwrap();
+    scene.set_mask(low, 1).unwrap();
+    scene.set_mask(high, 2).unwrap();
+    let snapshot = scene.commit();
+    let small = PickRequest {
+        pick_distance: 0.01,
+        object_mask: 1,
+        ..PickRequest::default()
+    };
+    let requests = [
+        small,
+        PickRequest {
+            object_mask: 2,
+            ..small
+        },
+        PickRequest {
+            pick_distance: 0.03,
+            object_mask: 3,
+            ..small
+        },
+        PickRequest {
+            filter: EntityFilter::FACE,
+            shape: pickcube::RegionShape::Sphere,
+            object_mask: 2,
+            ..small
+        },
+        small,
+    ];
+    let (mut cached, mut fresh) = (Cursor::new(small).unwrap(), uncached(small));
+    let mut rng = Rng::new(0x5e7_4e9);
+    let mut p = DVec3::new(0.3, 0.4, 0.0);
+    for step in 0..3000 {
+        if step % 100 == 0 {
+            let request = requests[(step / 100) % requests.len()];
+            cached.set_request(request).unwrap();
+            fresh.set_request(request).unwrap();
+        }
+        p.x = (p.x + rng.range(-0.002, 0.004)).rem_euclid(1.0);
+        p.y = (p.y + rng.range(-0.003, 0.003)).clamp(0.0, 1.0);
+        p.z = wave_height(p.x, p.y) + rng.range(-0.004, 0.008);
+        same_pick(&mut cached, &mut fresh, &snapshot, p, step);
+    }
+    assert!(cached.stats().cache_hits > 1000, "{:?}", cached.stats());
 }

@@ -606,7 +606,10 @@ impl Coherence {
         // `request` is the cursor's, validated when it was set (`Cursor::new`,
         // `Cursor::set_request`): not validated again at every pick.
         debug_assert!(request.validate().is_ok());
-        if self.request != Some(*request) || self.scene != Some(snapshot.scene_serial()) {
+        // A cursor resets its cache when its request changes (`Cursor::set_request`), so the
+        // request is compared only in debug builds; a cursor may pick several scenes in turn.
+        debug_assert!(self.request.is_none_or(|r| r == *request));
+        if self.scene != Some(snapshot.scene_serial()) {
             *self = Coherence::default();
             self.request = Some(*request);
             self.scene = Some(snapshot.scene_serial());

@@ -134,12 +134,16 @@ impl Cursor {
         &self.request
     }
 
-    /// Replaces the settings; on error the old ones stay.
+    /// Replaces the settings; on error the old ones stay. Clears the sticky hit, and the
+    /// coherence cache when the settings differ from the current ones.
     ///
     /// # Errors
     /// [`crate::ErrorKind::InvalidArgument`] when the settings are invalid.
     pub fn set_request(&mut self, request: PickRequest) -> Result<()> {
         request.validate()?;
+        if request != self.request {
+            self.coherence.reset();
+        }
         self.request = request;
         self.last_hit = None;
         Ok(())

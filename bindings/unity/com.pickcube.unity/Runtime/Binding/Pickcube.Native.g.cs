@@ -1352,9 +1352,10 @@ namespace Pickcube.Native
         /// <summary>
         /// Replaces a cursor's settings; on failure the old settings stay. Does not allocate.
         ///
-        /// Clears the sticky hit (the stickiness rule starts afresh). Changing `coherence` or
-        /// `stickiness` also drops the coherence cache (results are the same; the next pick is a
-        /// fresh one). Statistics and snapping state are kept.
+        /// Clears the sticky hit (the stickiness rule starts afresh). Changing the pick settings
+        /// (pick distance, shape, filter, priority, object mask), `coherence` or `stickiness` also
+        /// drops the coherence cache (results are the same; the next pick is a fresh one); the same
+        /// settings again keep it. Statistics and snapping state are kept.
         ///
         /// Returns `PICKCUBE_OK`, the statuses of `pickcube_cursor_create()` for `desc`,
         /// `PICKCUBE_ERROR_INVALID_HANDLE` (not a live cursor) or `PICKCUBE_ERROR_BUSY`.
