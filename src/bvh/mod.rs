@@ -1341,6 +1341,29 @@ mod wide_tree_tests {
             .unwrap_or(1)
     }
 
+    /// Uniform numbers in [0, 1) from a xorshift sequence seeded with `seed` (not zero).
+    fn unit_random(mut state: u64) -> impl FnMut() -> f64 {
+        move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// The region query of a cube of half-size `h` around `p` in a mesh `extent` wide, with
+    /// the slack `ObjectFrame::region_query` gives it (unit scale).
+    fn cube_query(p: DVec3, h: f64, extent: f32) -> RegionQuery {
+        let (lo, hi) = outward_f32_box_fast(p - h, p + h);
+        RegionQuery {
+            p: p.as_vec3a(),
+            lo,
+            hi,
+            slack: 1e-6 * (p.abs().max_element() as f32 + extent) + f32::MIN_POSITIVE,
+            scale_sq: 1.0,
+        }
+    }
+
     #[test]
     fn region_walk_bounds_are_lower_bounds_and_culling_keeps_every_box_meeting_the_region() {
         // Boxes scattered far from the origin (so the f32 roundings of the node origins and of
@@ -1348,13 +1371,7 @@ mod wide_tree_tests {
         // a walk pruned at the exact squared distance from the cursor to that box must still
         // reach it: every node bound on its way is at most that distance, and no node on its
         // way is culled as missing the region.
-        let mut state = 0x9E37_79B9_7F4A_7C15u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = unit_random(0x9E37_79B9_7F4A_7C15);
         let offset = DVec3::new(1000.0, -500.0, 3.0);
         let boxes: Vec<(DVec3, DVec3)> = (0..3000)
             .map(|_| {
@@ -1375,14 +1392,7 @@ mod wide_tree_tests {
         for _ in 0..300 {
             let p = offset + DVec3::new(next(), next(), next()) * 10.0;
             let h = 0.05 + next() * 0.8;
-            let (lo, hi) = outward_f32_box_fast(p - h, p + h);
-            let q = RegionQuery {
-                p: p.as_vec3a(),
-                lo,
-                hi,
-                slack: 1e-6 * (p.abs().max_element() as f32 + 10.0) + f32::MIN_POSITIVE,
-                scale_sq: 1.0 - 1e-6,
-            };
+            let q = cube_query(p, h, 10.0);
             for (j, &(b_lo, b_hi)) in boxes.iter().enumerate() {
                 if !boxes_overlap(b_lo, b_hi, p - h, p + h) {
                     continue;
@@ -1409,13 +1419,7 @@ mod wide_tree_tests {
         // child box as obvhs decodes it (origin + extent × byte, exact in f64): never above it,
         // within the slack's widening below it, and infinite exactly when the child box misses
         // the region (up to the slack).
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = unit_random(0x2545_F491_4F6C_DD1D);
         let offset = DVec3::new(-2000.0, 700.0, 0.5);
         let boxes = (0..2000)
             .map(|_| {
@@ -1428,16 +1432,8 @@ mod wide_tree_tests {
         for _ in 0..200 {
             let p = offset + DVec3::new(next(), next(), next()) * 5.0 - 0.5;
             let h = 0.02 + next();
-            let (lo, hi) = outward_f32_box_fast(p - h, p + h);
-            let slack = 1e-6 * (p.abs().max_element() as f32 + 4.0) + f32::MIN_POSITIVE;
-            let q = RegionQuery {
-                p: p.as_vec3a(),
-                lo,
-                hi,
-                slack,
-                scale_sq: 1.0,
-            };
-            let widen = 4.0 * f64::from(slack);
+            let q = cube_query(p, h, 4.0);
+            let widen = 4.0 * f64::from(q.slack);
             for node in &tree.nodes {
                 let bounds = region_bounds8(node, &q);
                 let extent = node.compute_extent().as_dvec3();
@@ -1488,14 +1484,7 @@ mod wide_tree_tests {
             } else {
                 b_hi[axis] + h
             };
-            let (lo, hi) = outward_f32_box_fast(p - h, p + h);
-            let q = RegionQuery {
-                p: p.as_vec3a(),
-                lo,
-                hi,
-                slack: 1e-6 * (p.abs().max_element() as f32 + 4.0) + f32::MIN_POSITIVE,
-                scale_sq: 1.0,
-            };
+            let q = cube_query(p, h, 4.0);
             let bound = f64::from(region_bounds8(node, &q)[c]);
             let exact = crate::geom::distance_squared_point_aabb(p, b_lo, b_hi);
             assert!(bound <= exact, "touching child box: {bound} above {exact}");
