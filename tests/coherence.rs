@@ -746,3 +746,58 @@ fn a_cursor_whose_request_changes_mid_path_picks_what_a_fresh_cursor_picks() {
     }
     assert!(cached.stats().cache_hits > 1000, "{:?}", cached.stats());
 }
+
+#[test]
+fn vertices_and_edges_off_the_faces_are_found_while_the_faces_are_far() {
+    // Far from every face, the face zone alone answers the vertex and edge kinds too when a
+    // mesh keeps all of them on its faces. A loose point and a floating polyline are not on
+    // any face: a cursor sweeping past them, far above the boxes, must find them as the
+    // brute-force pick does.
+    let mut loose = box_mesh(DVec3::ZERO, DVec3::ONE);
+    loose.positions.extend([0.5f32, 0.5, 2.0]);
+    let mut wire = box_mesh(DVec3::ZERO, DVec3::ONE);
+    wire.positions.extend([0.2f32, 0.5, 2.0, 0.8, 0.5, 2.0]);
+    wire.edge_offsets = Some(vec![0, 2]);
+    wire.edge_indices = vec![8, 9];
+    let mut scene = Scene::new();
+    let loose = scene.add_mesh(&loose.desc()).unwrap();
+    let wire = scene.add_mesh(&wire.desc()).unwrap();
+    scene.add_object(loose, DAffine3::IDENTITY, 0).unwrap();
+    let shift = DAffine3::from_translation(DVec3::new(3.0, 0.0, 0.0));
+    scene.add_object(wire, shift, 0).unwrap();
+    let snapshot = scene.commit();
+    let request = PickRequest {
+        pick_distance: 0.05,
+        ..PickRequest::default()
+    };
+    let mut cached = Cursor::new(request).unwrap();
+    let mut rng = Rng::new(0x0ff_face);
+    let mut position = DVec3::new(-0.5, 0.5, 2.0);
+    let mut direction = 1.0;
+    let (mut vertices, mut edges) = (0, 0);
+    for step in 0..6000 {
+        if position.x > 4.5 || position.x < -0.5 {
+            direction = -direction;
+        }
+        position.x += direction * 0.004;
+        position.y = (position.y + rng.range(-0.003, 0.003)).clamp(0.47, 0.53);
+        position.z = (position.z + rng.range(-0.003, 0.003)).clamp(1.97, 2.03);
+        let got = cached.pick(&snapshot, position).unwrap();
+        let want = oracle::pick(&snapshot, &request, position).unwrap();
+        assert_same_hit(
+            got.as_ref(),
+            want.as_ref(),
+            &format!("step {step} at {position}"),
+        );
+        match got.map(|h| h.kind) {
+            Some(EntityKind::Vertex) => vertices += 1,
+            Some(EntityKind::Edge) => edges += 1,
+            _ => {}
+        }
+    }
+    assert!(
+        vertices > 50 && edges > 200,
+        "{vertices} vertex and {edges} edge hits"
+    );
+    assert!(cached.stats().cache_hits > 3000, "{:?}", cached.stats());
+}

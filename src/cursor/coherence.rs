@@ -85,6 +85,9 @@ struct NeutralZone {
     near: Vec<NearPrimitive>,
     /// The objects whose boxes met the ball when it was measured, by slot.
     objects: Vec<NearbyObject>,
+    /// Whether all of those objects keep their vertex and edge entities on their faces (see
+    /// [`Coherence::faces_clear_region`]).
+    features_on_faces: bool,
     commit: u64,
     /// The work its measurement took.
     cost: f64,
@@ -373,6 +376,21 @@ impl Coherence {
         Some(best)
     }
 
+    /// Whether the face zone, measured in this snapshot, shows that no face meets the region
+    /// at `position`, among objects that keep their vertex and edge entities on their faces.
+    /// Then no vertex or edge meets the region either: each lies on a face of its object, so
+    /// it is at least as far from the cursor as that face. A cursor hovering in empty space
+    /// is then answered for every kind from the one face zone, without the vertex and edge
+    /// zones' tests and measurements.
+    fn faces_clear_region(&self, position: DVec3, snapshot: &Snapshot, r: f64) -> bool {
+        let z = &self.zones[2];
+        if !z.live || !z.features_on_faces || z.commit != snapshot.commit_number() {
+            return false;
+        }
+        let nearest = z.near.first().map_or(z.clearance, |e| e.distance);
+        nearest - z.centre.distance(position) - zone_slack(z, position, snapshot) > r
+    }
+
     /// Whether `position` lies in the live face zone's empty ball: out to its nearest listed
     /// face (or its clearance) no surface lies, so every position in it is inside the same
     /// objects.
@@ -484,12 +502,18 @@ impl Coherence {
                 &mut self.ball_objects,
                 &mut objects,
             );
+            let features_on_faces = objects.iter().all(|o| {
+                snapshot
+                    .slot(o.slot)
+                    .is_some_and(|i| i.mesh.topology.features_on_faces)
+            });
             self.zones[index] = NeutralZone {
                 live: true,
                 centre: position,
                 clearance,
                 near,
                 objects,
+                features_on_faces,
                 commit: snapshot.commit_number(),
                 cost: work(scratch) - before + MEASURE_OVERHEAD,
             };
@@ -665,7 +689,17 @@ impl Coherence {
         // Faces are then searched without them.
         let from_known_face = |kind: EntityKind| kind == EntityKind::Face && known_face.is_some();
         if one_kind_at_a_time {
+            let faces_clear = request.filter.contains(EntityKind::Face)
+                && self.faces_clear_region(
+                    position,
+                    snapshot,
+                    circumradius(request) * (1.0 + 1e-9),
+                );
             for &kind in &kinds[..n] {
+                if faces_clear && kind != EntityKind::Face {
+                    answered_any = true;
+                    continue;
+                }
                 let known_surface = from_known_face(kind);
                 let zone = if known_surface {
                     None

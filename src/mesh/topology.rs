@@ -22,6 +22,11 @@ pub struct Topology {
     pub(crate) face_count: usize,
     /// Every edge shared by an even, non-zero number of triangles.
     pub(crate) auto_closed: bool,
+    /// Every vertex and edge entity lies on a live (non-degenerate) triangle: the entities
+    /// are derived (feature edges have a live triangle, vertices are their chain breaks) and
+    /// no position is isolated. A point is then never nearer to a vertex or an edge than to
+    /// the mesh's nearest face.
+    pub(crate) features_on_faces: bool,
 }
 
 /// `u32::MAX` marks "no neighbour" in adjacency arrays.
@@ -72,6 +77,7 @@ impl Topology {
             None => chain_polylines(positions, &scan.feature_segments, cos_feature),
         };
 
+        let mut isolated = false;
         let vertices = match desc.vertices {
             Some(v) => sorted_unique(v.iter().map(|&i| weld[i as usize]), positions.len()),
             None => {
@@ -84,11 +90,13 @@ impl Topology {
                 for &i in &edge_points {
                     used[weld[i as usize] as usize] = true;
                 }
-                let unused = weld
+                let unused: Vec<u32> = weld
                     .iter()
                     .enumerate()
                     .filter(|&(i, &w)| w as usize == i && !used[i])
-                    .map(|(i, _)| i as u32);
+                    .map(|(i, _)| i as u32)
+                    .collect();
+                isolated = !unused.is_empty();
                 let mut ends = Vec::new();
                 if desc.edges.is_some() {
                     for e in 0..edge_offsets.len().saturating_sub(1) {
@@ -111,6 +119,7 @@ impl Topology {
             degenerate,
             face_count,
             auto_closed,
+            features_on_faces: desc.edges.is_none() && desc.vertices.is_none() && !isolated,
         })
     }
 
