@@ -18,6 +18,11 @@
 //!   per region, where the nearest one wins long before the list covers the whole region. An
 //!   empty list is the paper's neutral zone proper: a cursor hovering in empty space, or over
 //!   faces far from any edge or vertex, skips those kinds at no cost.
+//! * **Faces bound the other kinds.** A mesh whose vertex and edge entities are all derived
+//!   from its triangles keeps them on its faces, so none is nearer to the cursor than its
+//!   nearest face. While the face zone shows that no face meets the region and every object
+//!   around is such a mesh, picks ranked by topology answer the vertex and edge kinds from
+//!   the face zone alone (a cursor hovering in empty space then keeps one zone, not three).
 //! * **A warm start** for kinds that still need a tree search: the previous winner is
 //!   evaluated exactly at the new position first; if it still meets the region, its distance
 //!   bounds the search from the root down. After a jump (a step far longer than the recent
