@@ -636,6 +636,47 @@ fn a_zone_validated_after_an_edit_leaves_the_pick_objects_alone() {
 /// filter: the objects containing the cursor, which the cache keeps while no surface can lie
 /// between, follow every crossing; every step equals the brute-force pick, across zone
 /// re-measurements and edits of an object far away.
+/// A cursor sweeping back and forth along x at 4 mm per step within `x`, wandering in y and z
+/// by up to `jitter` per step within `y` and `z`.
+struct Sweep {
+    position: DVec3,
+    direction: f64,
+    x: (f64, f64),
+    y: (f64, f64),
+    z: (f64, f64),
+    jitter: f64,
+}
+
+impl Sweep {
+    fn next(&mut self, rng: &mut Rng) -> DVec3 {
+        let p = &mut self.position;
+        if p.x > self.x.1 || p.x < self.x.0 {
+            self.direction = -self.direction;
+        }
+        p.x += self.direction * 0.004;
+        p.y = (p.y + rng.range(-self.jitter, self.jitter)).clamp(self.y.0, self.y.1);
+        p.z = (p.z + rng.range(-self.jitter, self.jitter)).clamp(self.z.0, self.z.1);
+        *p
+    }
+}
+
+/// The cursor's pick at `position`, checked against the brute-force pick with its request.
+fn oracle_checked_pick(
+    cursor: &mut Cursor,
+    snapshot: &Snapshot,
+    position: DVec3,
+    step: usize,
+) -> Option<Hit> {
+    let got = cursor.pick(snapshot, position).unwrap();
+    let want = oracle::pick(snapshot, cursor.request(), position).unwrap();
+    assert_same_hit(
+        got.as_ref(),
+        want.as_ref(),
+        &format!("step {step} at {position}"),
+    );
+    got
+}
+
 #[test]
 fn interior_hits_follow_a_cursor_in_and_out_of_closed_objects() {
     let (mut scene, ids) = unit_boxes_at(&[
@@ -651,28 +692,23 @@ fn interior_hits_follow_a_cursor_in_and_out_of_closed_objects() {
     };
     let mut cached = Cursor::new(request).unwrap();
     let mut rng = Rng::new(0x1de5_1de5);
-    let mut position = DVec3::new(-0.4, 0.5, 0.5);
-    let mut direction = 1.0;
+    let mut sweep = Sweep {
+        position: DVec3::new(-0.4, 0.5, 0.5),
+        direction: 1.0,
+        x: (-0.5, 4.0),
+        y: (0.1, 0.9),
+        z: (0.1, 0.9),
+        jitter: 0.002,
+    };
     let (mut inside, mut outside) = (0, 0);
     for step in 0..4000 {
-        if position.x > 4.0 || position.x < -0.5 {
-            direction = -direction;
-        }
-        position.x += direction * 0.004;
-        position.y = (position.y + rng.range(-0.002, 0.002)).clamp(0.1, 0.9);
-        position.z = (position.z + rng.range(-0.002, 0.002)).clamp(0.1, 0.9);
+        let position = sweep.next(&mut rng);
         if step % 250 == 249 {
             let t = DAffine3::from_translation(DVec3::new(rng.range(-1.0, 1.0), 9.0, 0.0));
             scene.set_transform(far, t).unwrap();
             snapshot = scene.commit();
         }
-        let got = cached.pick(&snapshot, position).unwrap();
-        let want = oracle::pick(&snapshot, &request, position).unwrap();
-        assert_same_hit(
-            got.as_ref(),
-            want.as_ref(),
-            &format!("step {step} at {position}"),
-        );
+        let got = oracle_checked_pick(&mut cached, &snapshot, position, step);
         match got.map(|h| h.kind) {
             Some(EntityKind::Interior) => inside += 1,
             None => outside += 1,
@@ -772,23 +808,18 @@ fn vertices_and_edges_off_the_faces_are_found_while_the_faces_are_far() {
     };
     let mut cached = Cursor::new(request).unwrap();
     let mut rng = Rng::new(0x0ff_face);
-    let mut position = DVec3::new(-0.5, 0.5, 2.0);
-    let mut direction = 1.0;
+    let mut sweep = Sweep {
+        position: DVec3::new(-0.5, 0.5, 2.0),
+        direction: 1.0,
+        x: (-0.5, 4.5),
+        y: (0.47, 0.53),
+        z: (1.97, 2.03),
+        jitter: 0.003,
+    };
     let (mut vertices, mut edges) = (0, 0);
     for step in 0..6000 {
-        if position.x > 4.5 || position.x < -0.5 {
-            direction = -direction;
-        }
-        position.x += direction * 0.004;
-        position.y = (position.y + rng.range(-0.003, 0.003)).clamp(0.47, 0.53);
-        position.z = (position.z + rng.range(-0.003, 0.003)).clamp(1.97, 2.03);
-        let got = cached.pick(&snapshot, position).unwrap();
-        let want = oracle::pick(&snapshot, &request, position).unwrap();
-        assert_same_hit(
-            got.as_ref(),
-            want.as_ref(),
-            &format!("step {step} at {position}"),
-        );
+        let position = sweep.next(&mut rng);
+        let got = oracle_checked_pick(&mut cached, &snapshot, position, step);
         match got.map(|h| h.kind) {
             Some(EntityKind::Vertex) => vertices += 1,
             Some(EntityKind::Edge) => edges += 1,
