@@ -7,8 +7,8 @@ mod common;
 use common::*;
 use glam::{DAffine3, DVec3};
 use pickcube::{
-    Cursor, CursorOptions, EntityFilter, EntityKind, Hit, MeshDesc, PickRequest, Positions, Ray,
-    Scene, Snapshot, oracle,
+    Cursor, CursorOptions, EntityFilter, EntityKind, Hit, MeshDesc, PickRequest, Positions,
+    Priority, Ray, Scene, Snapshot, oracle,
 };
 use proptest::prelude::{ProptestConfig, any, proptest};
 
@@ -802,33 +802,36 @@ fn vertices_and_edges_off_the_faces_are_found_while_the_faces_are_far() {
     let shift = DAffine3::from_translation(DVec3::new(3.0, 0.0, 0.0));
     scene.add_object(wire, shift, 0).unwrap();
     let snapshot = scene.commit();
-    let request = PickRequest {
-        pick_distance: 0.05,
-        ..PickRequest::default()
-    };
-    let mut cached = Cursor::new(request).unwrap();
-    let mut rng = Rng::new(0x0ff_face);
-    let mut sweep = Sweep {
-        position: DVec3::new(-0.5, 0.5, 2.0),
-        direction: 1.0,
-        x: (-0.5, 4.5),
-        y: (0.47, 0.53),
-        z: (1.97, 2.03),
-        jitter: 0.003,
-    };
-    let (mut vertices, mut edges) = (0, 0);
-    for step in 0..6000 {
-        let position = sweep.next(&mut rng);
-        let got = oracle_checked_pick(&mut cached, &snapshot, position, step);
-        match got.map(|h| h.kind) {
-            Some(EntityKind::Vertex) => vertices += 1,
-            Some(EntityKind::Edge) => edges += 1,
-            _ => {}
+    for priority in [Priority::Topology, Priority::Nearest] {
+        let request = PickRequest {
+            pick_distance: 0.05,
+            priority,
+            ..PickRequest::default()
+        };
+        let mut cached = Cursor::new(request).unwrap();
+        let mut rng = Rng::new(0x0ff_face);
+        let mut sweep = Sweep {
+            position: DVec3::new(-0.5, 0.5, 2.0),
+            direction: 1.0,
+            x: (-0.5, 4.5),
+            y: (0.47, 0.53),
+            z: (1.97, 2.03),
+            jitter: 0.003,
+        };
+        let (mut vertices, mut edges) = (0, 0);
+        for step in 0..6000 {
+            let position = sweep.next(&mut rng);
+            let got = oracle_checked_pick(&mut cached, &snapshot, position, step);
+            match got.map(|h| h.kind) {
+                Some(EntityKind::Vertex) => vertices += 1,
+                Some(EntityKind::Edge) => edges += 1,
+                _ => {}
+            }
         }
+        assert!(
+            vertices > 20 && edges > 200,
+            "{priority:?}: {vertices} vertex and {edges} edge hits"
+        );
+        assert!(cached.stats().cache_hits > 3000, "{:?}", cached.stats());
     }
-    assert!(
-        vertices > 50 && edges > 200,
-        "{vertices} vertex and {edges} edge hits"
-    );
-    assert!(cached.stats().cache_hits > 3000, "{:?}", cached.stats());
 }

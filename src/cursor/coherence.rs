@@ -21,8 +21,8 @@
 //! * **Faces bound the other kinds.** A mesh whose vertex and edge entities are all derived
 //!   from its triangles keeps them on its faces, so none is nearer to the cursor than its
 //!   nearest face. While the face zone shows that no face meets the region and every object
-//!   around is such a mesh, picks ranked by topology answer the vertex and edge kinds from
-//!   the face zone alone (a cursor hovering in empty space then keeps one zone, not three).
+//!   around is such a mesh, picks answer the vertex and edge kinds from the face zone alone
+//!   (a cursor hovering in empty space then keeps one zone, not three).
 //! * **A warm start** for kinds that still need a tree search: the previous winner is
 //!   evaluated exactly at the new position first; if it still meets the region, its distance
 //!   bounds the search from the root down. After a jump (a step far longer than the recent
@@ -693,13 +693,11 @@ impl Coherence {
         // which costs less than a zone answer, a warm start or a zone measurement would.
         // Faces are then searched without them.
         let from_known_face = |kind: EntityKind| kind == EntityKind::Face && known_face.is_some();
+        // No face meets the region, and no vertex or edge either (see `faces_clear_region`):
+        // those kinds are answered with nothing, without their zones.
+        let faces_clear = request.filter.contains(EntityKind::Face)
+            && self.faces_clear_region(position, snapshot, circumradius(request) * (1.0 + 1e-9));
         if one_kind_at_a_time {
-            let faces_clear = request.filter.contains(EntityKind::Face)
-                && self.faces_clear_region(
-                    position,
-                    snapshot,
-                    circumradius(request) * (1.0 + 1e-9),
-                );
             for &kind in &kinds[..n] {
                 if faces_clear && kind != EntityKind::Face {
                     answered_any = true;
@@ -759,6 +757,10 @@ impl Coherence {
             let mut open = [EntityKind::Vertex; 3];
             let mut m = 0;
             for &kind in &kinds[..n] {
+                if faces_clear && kind != EntityKind::Face {
+                    answered_any = true;
+                    continue;
+                }
                 let zone = if from_known_face(kind) {
                     None
                 } else {
