@@ -389,20 +389,28 @@ impl Coherence {
     /// zones' tests and measurements.
     fn faces_clear_region(&self, position: DVec3, snapshot: &Snapshot, r: f64) -> bool {
         let z = &self.zones[2];
-        if !z.live || !z.features_on_faces || z.commit != snapshot.commit_number() {
-            return false;
-        }
-        let nearest = z.near.first().map_or(z.clearance, |e| e.distance);
-        nearest - z.centre.distance(position) - zone_slack(z, position, snapshot) > r
+        z.features_on_faces
+            && z.commit == snapshot.commit_number()
+            && self.face_free_reach(position, snapshot) > r
     }
 
     /// Whether `position` lies in the live face zone's empty ball: out to its nearest listed
     /// face (or its clearance) no surface lies, so every position in it is inside the same
     /// objects.
     fn in_face_zone_ball(&self, position: DVec3, snapshot: &Snapshot) -> bool {
+        self.face_free_reach(position, snapshot) > 0.0
+    }
+
+    /// How far from `position` no face lies by the live face zone (its nearest listed face,
+    /// or its clearance, less the distance moved from its centre and the rounding allowance);
+    /// negative infinity without a live face zone.
+    fn face_free_reach(&self, position: DVec3, snapshot: &Snapshot) -> f64 {
         let z = &self.zones[2];
+        if !z.live {
+            return f64::NEG_INFINITY;
+        }
         let empty = z.near.first().map_or(z.clearance, |e| e.distance);
-        z.live && z.centre.distance(position) + zone_slack(z, position, snapshot) < empty
+        empty - z.centre.distance(position) - zone_slack(z, position, snapshot)
     }
 
     /// Whether the objects containing the cursor are known at `position` from the set kept

@@ -90,13 +90,13 @@ impl Topology {
                 for &i in &edge_points {
                     used[weld[i as usize] as usize] = true;
                 }
-                let unused: Vec<u32> = weld
+                let mut unused = weld
                     .iter()
                     .enumerate()
                     .filter(|&(i, &w)| w as usize == i && !used[i])
                     .map(|(i, _)| i as u32)
-                    .collect();
-                isolated = !unused.is_empty();
+                    .peekable();
+                isolated = unused.peek().is_some();
                 let mut ends = Vec::new();
                 if desc.edges.is_some() {
                     for e in 0..edge_offsets.len().saturating_sub(1) {
