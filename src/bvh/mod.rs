@@ -597,9 +597,12 @@ fn lanes_f32(q: &[u8; 8]) -> [f32; 8] {
 /// child.
 ///
 /// Rounding: each parameter is within four roundings of terms bounded by
-/// `|p − o| + |scale·q| ≤ 3·(extent + |origin|)` (times `|inv|`), far below the slack (times
-/// `|inv|`) that widens every plane; the final four-epsilon widening covers the rest, as in
-/// [`ray_entries8`]. The two terms may be large and cancel: a nearly axis-parallel ray would
+/// `|p − o| + |scale·q| ≤ 3·(extent + |origin|)` (times `|inv|`); with the roundings of the
+/// origin, of `1/dir` and of the decoded planes that is under `8ε·(extent + |origin|)·|inv|`,
+/// which the slack (`4e-6·(extent + |origin|)`, times `|inv|`, over four times as much) that
+/// widens every plane covers, so no final widening is needed (unlike [`ray_entries8`], whose
+/// products are not bounded that way). The two terms may be large and cancel: a nearly
+/// axis-parallel ray would
 /// overflow them to infinities of opposite sign (a NaN that culls the child), which is why
 /// such rays take [`ray_entries8`].
 #[inline(always)]
@@ -632,12 +635,16 @@ fn ray_entries8_folded(node: &CwBvhNode, q: &RayQuery) -> [f32; 8] {
             far[h] = far[h].min(t_out);
         }
     }
-    let margin = Vec4::splat(4.0 * f32::EPSILON);
+    // No final widening of the parameters (as in `ray_entries8`): the slack already covers
+    // every rounding above (see the doc comment), so `near` is at most the exact entry
+    // parameter and `far` at least the exact exit of every box the ray meets.
     let mut out = [f32::INFINITY; 8];
     for h in 0..2 {
-        let t_near = near[h] - near[h].abs() * margin;
-        let t_far = far[h] + far[h].abs() * margin;
-        let entry = Vec4::select(t_near.cmple(t_far), t_near.max(Vec4::ZERO), Vec4::INFINITY);
+        let entry = Vec4::select(
+            near[h].cmple(far[h]),
+            near[h].max(Vec4::ZERO),
+            Vec4::INFINITY,
+        );
         entry.write_to_slice(&mut out[4 * h..]);
     }
     out
@@ -1489,6 +1496,89 @@ mod wide_tree_tests {
             let exact = crate::geom::distance_squared_point_aabb(p, b_lo, b_hi);
             assert!(bound <= exact, "touching child box: {bound} above {exact}");
         }
+    }
+
+    /// The exact entry parameter of the ray `o + t·d`, `t ∈ [0, t_max]`, into the box, in `f64`
+    /// (`None` when it misses); the slab test with the direction itself, not its inverse.
+    fn exact_ray_entry(o: DVec3, d: DVec3, t_max: f64, lo: DVec3, hi: DVec3) -> Option<f64> {
+        let (mut near, mut far) = (0.0f64, t_max);
+        for a in 0..3 {
+            if d[a] == 0.0 {
+                if o[a] < lo[a] || o[a] > hi[a] {
+                    return None;
+                }
+                continue;
+            }
+            let (t0, t1) = ((lo[a] - o[a]) / d[a], (hi[a] - o[a]) / d[a]);
+            near = near.max(t0.min(t1));
+            far = far.min(t0.max(t1));
+        }
+        (near <= far).then_some(near)
+    }
+
+    #[test]
+    fn folded_ray_entries_of_wide_nodes_are_lower_bounds_of_the_exact_ones() {
+        // Each lane of `ray_entries8_folded` against the f64 entry parameter of the ray into the
+        // child box as obvhs decodes it: a child the exact ray meets is never culled and its
+        // entry is never above the exact one. The rays aim at points on the child boxes'
+        // boundaries (grazing faces, edges and corners), from origins near and far, in a mesh
+        // far from its frame's origin, so every rounding the slack must cover is exercised.
+        let mut next = unit_random(0x51_7CC1_B727_220A);
+        let offset = DVec3::new(300.0, -1200.0, 40.0);
+        let boxes = (0..2000)
+            .map(|_| {
+                let lo = offset + DVec3::new(next(), next(), next()) * 6.0;
+                outward_f32_box(lo, lo + DVec3::new(next(), next(), next()) * 0.2)
+            })
+            .collect();
+        let (tree, _) = WideTree::build(boxes, mesh_build_params());
+        let extent = 1300.0;
+        let mut tested = 0;
+        for _ in 0..20_000 {
+            let node = &tree.nodes[(next() * tree.nodes.len() as f64) as usize];
+            let c = (next() * 8.0) as usize;
+            if node.is_child_empty(c) {
+                continue;
+            }
+            let local = node.local_child_aabb(c);
+            let scale = node.compute_extent().as_dvec3();
+            let origin = Vec3A::from(node.p).as_dvec3();
+            let b_lo = origin + local.min.as_dvec3() * scale;
+            let b_hi = origin + local.max.as_dvec3() * scale;
+            // A point on the box's boundary: random inside, then up to three coordinates
+            // pushed onto a face.
+            let mut target = b_lo + (b_hi - b_lo) * DVec3::new(next(), next(), next());
+            for a in 0..3 {
+                if next() < 0.6 {
+                    target[a] = if next() < 0.5 { b_lo[a] } else { b_hi[a] };
+                }
+            }
+            let reach = [0.01, 1.0, 100.0][(next() * 3.0) as usize];
+            let o = target
+                + DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5).normalize_or(DVec3::X)
+                    * reach
+                    * (0.1 + next());
+            let d = (target - o).normalize();
+            let t_max = if next() < 0.5 {
+                f64::INFINITY
+            } else {
+                (target - o).length() * 1.5
+            };
+            let Some(exact) = exact_ray_entry(o, d, t_max, b_lo, b_hi) else {
+                continue;
+            };
+            let q = RayQuery::new(o, d, t_max, extent);
+            if !q.folded {
+                continue;
+            }
+            let entry = ray_entries8_folded(node, &q)[c];
+            assert!(
+                f64::from(entry) <= exact,
+                "ray from {o} along {d}: entry {entry} above the exact {exact} (box {b_lo}..{b_hi})"
+            );
+            tested += 1;
+        }
+        assert!(tested > 5000, "only {tested} rays tested");
     }
 
     #[test]
