@@ -536,11 +536,22 @@ impl Coherence {
         // The dropped zone's storage, refilled.
         let mut near = std::mem::take(&mut self.zones[index].near);
         let before = work(scratch);
+        // A face zone measured where no face met the region lists none: the cursor is away
+        // from every surface, and the zone's empty ball (out to the nearest face, which the
+        // search with no list still finds) is what answers its picks. Listing faces there only
+        // makes the search walk across the surface to find them. Vertex and edge zones keep
+        // their lists, which answer a cursor approaching a feature (10k torus path: 25 % more
+        // instructions with none).
+        let k = if best.is_none() && kind == EntityKind::Face {
+            0
+        } else {
+            ZONE_PRIMITIVES
+        };
         let query = NearestQuery {
             position,
             kind,
             cap,
-            k: ZONE_PRIMITIVES,
+            k,
         };
         let clearance = nearest_primitives(snapshot, request, &query, scratch, &mut near);
         self.zone_saved[index] = 0.0;
