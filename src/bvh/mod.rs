@@ -1371,6 +1371,44 @@ mod wide_tree_tests {
         }
     }
 
+    /// A tree over 2 000 random boxes: corners uniform in the cube `spread` wide at `offset`,
+    /// sizes uniform up to `size` per axis.
+    fn random_box_tree(
+        next: &mut impl FnMut() -> f64,
+        offset: DVec3,
+        spread: f64,
+        size: f64,
+    ) -> WideTree {
+        let boxes = (0..2000)
+            .map(|_| {
+                let lo = offset + DVec3::new(next(), next(), next()) * spread;
+                outward_f32_box(lo, lo + DVec3::new(next(), next(), next()) * size)
+            })
+            .collect();
+        WideTree::build(boxes, mesh_build_params()).0
+    }
+
+    /// Child `c`'s box as obvhs decodes it (origin + extent × byte), exact in `f64`.
+    fn decoded_child_box(node: &CwBvhNode, c: usize) -> (DVec3, DVec3) {
+        let local = node.local_child_aabb(c);
+        let extent = node.compute_extent().as_dvec3();
+        let origin = Vec3A::from(node.p).as_dvec3();
+        (
+            origin + local.min.as_dvec3() * extent,
+            origin + local.max.as_dvec3() * extent,
+        )
+    }
+
+    /// A random node of `tree` and one of its child slots, when that slot is not empty.
+    fn random_child<'t>(
+        tree: &'t WideTree,
+        next: &mut impl FnMut() -> f64,
+    ) -> Option<(&'t CwBvhNode, usize)> {
+        let node = &tree.nodes[(next() * tree.nodes.len() as f64) as usize];
+        let c = (next() * 8.0) as usize;
+        (!node.is_child_empty(c)).then_some((node, c))
+    }
+
     #[test]
     fn region_walk_bounds_are_lower_bounds_and_culling_keeps_every_box_meeting_the_region() {
         // Boxes scattered far from the origin (so the f32 roundings of the node origins and of
@@ -1428,13 +1466,7 @@ mod wide_tree_tests {
         // the region (up to the slack).
         let mut next = unit_random(0x2545_F491_4F6C_DD1D);
         let offset = DVec3::new(-2000.0, 700.0, 0.5);
-        let boxes = (0..2000)
-            .map(|_| {
-                let lo = offset + DVec3::new(next(), next(), next()) * 4.0;
-                outward_f32_box(lo, lo + DVec3::new(next(), next(), next()) * 0.1)
-            })
-            .collect();
-        let (tree, _) = WideTree::build(boxes, mesh_build_params());
+        let tree = random_box_tree(&mut next, offset, 4.0, 0.1);
         let mut tested = 0;
         for _ in 0..200 {
             let p = offset + DVec3::new(next(), next(), next()) * 5.0 - 0.5;
@@ -1443,15 +1475,11 @@ mod wide_tree_tests {
             let widen = 4.0 * f64::from(q.slack);
             for node in &tree.nodes {
                 let bounds = region_bounds8(node, &q);
-                let extent = node.compute_extent().as_dvec3();
-                let origin = Vec3A::from(node.p).as_dvec3();
                 for (c, &bound) in bounds.iter().enumerate() {
                     if node.is_child_empty(c) {
                         continue;
                     }
-                    let local = node.local_child_aabb(c);
-                    let b_lo = origin + local.min.as_dvec3() * extent;
-                    let b_hi = origin + local.max.as_dvec3() * extent;
+                    let (b_lo, b_hi) = decoded_child_box(node, c);
                     let exact = crate::geom::distance_squared_point_aabb(p, b_lo, b_hi);
                     if boxes_overlap(b_lo, b_hi, p - h, p + h) {
                         assert!(f64::from(bound) <= exact, "{bound} above {exact}");
@@ -1473,16 +1501,10 @@ mod wide_tree_tests {
         assert!(tested > 1000, "only {tested} child boxes met a region");
         // Regions that only touch a child box (the region's face on the box's): never culled.
         for _ in 0..2000 {
-            let node = &tree.nodes[(next() * tree.nodes.len() as f64) as usize];
-            let c = (next() * 8.0) as usize;
-            if node.is_child_empty(c) {
+            let Some((node, c)) = random_child(&tree, &mut next) else {
                 continue;
-            }
-            let local = node.local_child_aabb(c);
-            let extent = node.compute_extent().as_dvec3();
-            let origin = Vec3A::from(node.p).as_dvec3();
-            let b_lo = origin + local.min.as_dvec3() * extent;
-            let b_hi = origin + local.max.as_dvec3() * extent;
+            };
+            let (b_lo, b_hi) = decoded_child_box(node, c);
             let h = 0.05 + next();
             let axis = (next() * 3.0) as usize;
             let mut p = (b_lo + b_hi) * 0.5;
@@ -1525,26 +1547,14 @@ mod wide_tree_tests {
         // far from its frame's origin, so every rounding the slack must cover is exercised.
         let mut next = unit_random(0x51_7CC1_B727_220A);
         let offset = DVec3::new(300.0, -1200.0, 40.0);
-        let boxes = (0..2000)
-            .map(|_| {
-                let lo = offset + DVec3::new(next(), next(), next()) * 6.0;
-                outward_f32_box(lo, lo + DVec3::new(next(), next(), next()) * 0.2)
-            })
-            .collect();
-        let (tree, _) = WideTree::build(boxes, mesh_build_params());
+        let tree = random_box_tree(&mut next, offset, 6.0, 0.2);
         let extent = 1300.0;
         let mut tested = 0;
         for _ in 0..20_000 {
-            let node = &tree.nodes[(next() * tree.nodes.len() as f64) as usize];
-            let c = (next() * 8.0) as usize;
-            if node.is_child_empty(c) {
+            let Some((node, c)) = random_child(&tree, &mut next) else {
                 continue;
-            }
-            let local = node.local_child_aabb(c);
-            let scale = node.compute_extent().as_dvec3();
-            let origin = Vec3A::from(node.p).as_dvec3();
-            let b_lo = origin + local.min.as_dvec3() * scale;
-            let b_hi = origin + local.max.as_dvec3() * scale;
+            };
+            let (b_lo, b_hi) = decoded_child_box(node, c);
             // A point on the box's boundary: random inside, then up to three coordinates
             // pushed onto a face.
             let mut target = b_lo + (b_hi - b_lo) * DVec3::new(next(), next(), next());
