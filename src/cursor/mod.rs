@@ -214,6 +214,12 @@ impl Cursor {
                 known_face,
             )?
         };
+        // Nothing picked and nothing to stick to (a cursor hovering in empty space): the
+        // answer and the last hit are both none, without moving a hit through the
+        // stickiness rule.
+        if winner.is_none() && self.last_hit.is_none() {
+            return Ok(None);
+        }
         let hit = self.apply_stickiness(snapshot, position, winner)?;
         self.last_hit = hit;
         Ok(hit)
