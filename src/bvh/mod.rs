@@ -602,9 +602,8 @@ fn lanes_f32(q: &[u8; 8]) -> [f32; 8] {
 /// which the slack (`4e-6·(extent + |origin|)`, times `|inv|`, over four times as much) that
 /// widens every plane covers, so no final widening is needed (unlike [`ray_entries8`], whose
 /// products are not bounded that way). The two terms may be large and cancel: a nearly
-/// axis-parallel ray would
-/// overflow them to infinities of opposite sign (a NaN that culls the child), which is why
-/// such rays take [`ray_entries8`].
+/// axis-parallel ray would overflow them to infinities of opposite sign (a NaN that culls the
+/// child), which is why such rays take [`ray_entries8`].
 #[inline(always)]
 fn ray_entries8_folded(node: &CwBvhNode, q: &RayQuery) -> [f32; 8] {
     let extent = node.compute_extent();

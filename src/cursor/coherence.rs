@@ -391,18 +391,22 @@ impl Coherence {
     /// is then answered for every kind from the one face zone, without the vertex and edge
     /// zones' tests and measurements.
     fn faces_clear_region(&self, position: DVec3, snapshot: &Snapshot, r: f64) -> bool {
-        let z = &self.zones[2];
-        z.features_on_faces
-            && z.commit == snapshot.commit_number()
+        self.zones[2].features_on_faces && self.faces_out_of_reach(position, snapshot, r)
+    }
+
+    /// Whether the live face zone, measured in this snapshot, shows no face within `r` of
+    /// `position`.
+    fn faces_out_of_reach(&self, position: DVec3, snapshot: &Snapshot, r: f64) -> bool {
+        self.zones[2].commit == snapshot.commit_number()
             && self.face_free_reach(position, snapshot) > r
     }
 
     /// The paper's neutral zone proper, for the whole request: whether the face zone shows
     /// that nothing the request picks meets the region at `position`, so the pick is empty
     /// without a query frame, a zone answer per kind or the candidate bookkeeping. It holds
-    /// when the zone is live in this snapshot and no face lies within reach
-    /// ([`Self::face_free_reach`] beyond the circumradius); with vertices or edges requested,
-    /// when every object around keeps them on its faces ([`Self::faces_clear_region`]); and
+    /// when the zone shows no face within reach of the region ([`Self::faces_out_of_reach`]
+    /// with the circumradius); with vertices or edges requested, when every object around also
+    /// keeps them on its faces ([`Self::faces_clear_region`]); and
     /// with the interior requested, when the objects containing the cursor are known for this
     /// zone and there are none. A hovering cursor (a VR hand in empty space, a mouse over the
     /// background) spends most picks here. When it holds, the zone is credited with the
@@ -415,16 +419,14 @@ impl Coherence {
         snapshot: &Snapshot,
     ) -> bool {
         let filter = request.filter;
-        let z = &self.zones[2];
-        if !(filter.contains(EntityKind::Face) && z.live && z.commit == snapshot.commit_number()) {
-            return false;
-        }
-        let features = filter.contains(EntityKind::Vertex) || filter.contains(EntityKind::Edge);
-        if features && !z.features_on_faces {
-            return false;
-        }
         let r = circumradius(request) * (1.0 + 1e-9);
-        if self.face_free_reach(position, snapshot) <= r {
+        let features = filter.contains(EntityKind::Vertex) || filter.contains(EntityKind::Edge);
+        let clear = if features {
+            self.faces_clear_region(position, snapshot, r)
+        } else {
+            self.faces_out_of_reach(position, snapshot, r)
+        };
+        if !(filter.contains(EntityKind::Face) && clear) {
             return false;
         }
         if filter.contains(EntityKind::Interior) {
