@@ -72,10 +72,14 @@ impl Topology {
             ),
         };
 
-        let (edge_offsets, edge_points, chain_breaks) = match desc.edges {
+        let (mut edge_offsets, mut edge_points, chain_breaks) = match desc.edges {
             Some(edges) => (edges.offsets.to_vec(), edges.indices.to_vec(), Vec::new()),
             None => chain_polylines(positions, &scan.feature_segments, cos_feature),
         };
+        // The chains grow by pushes: up to half of their capacity would be held unused for the
+        // mesh's life (100k torus: 7.7 of 78 bytes per triangle).
+        edge_offsets.shrink_to_fit();
+        edge_points.shrink_to_fit();
 
         let mut isolated = false;
         let vertices = match desc.vertices {
