@@ -488,7 +488,12 @@ fn region_bounds8(node: &CwBvhNode, q: &RegionQuery) -> [f32; 8] {
     let extent = node.compute_extent();
     let origin = Vec3A::from(node.p) - q.p;
     let (near, far) = (origin - q.slack, origin + q.slack);
-    let (lo, hi) = (q.lo - q.p, q.hi - q.p);
+    // The region's box is centred on the cursor (the bounding box of a cube, sphere or
+    // rotated cube around it, rounded outwards), so a child meets it on an axis exactly when
+    // its gap from the cursor on that axis is at most the box's half-width there: one compare
+    // of the gap the distance needs anyway, instead of two of the planes. With the half-width
+    // taken as the larger side, a box rounded unevenly passes at least what it did.
+    let reach = (q.hi - q.p).max(q.p - q.lo);
     let planes = [
         lanes_f32(&node.child_min_x),
         lanes_f32(&node.child_max_x),
@@ -507,9 +512,8 @@ fn region_bounds8(node: &CwBvhNode, q: &RegionQuery) -> [f32; 8] {
             let e = Vec4::splat(extent[a]);
             let low = e * lane(2 * a) + Vec4::splat(near[a]);
             let high = e * lane(2 * a + 1) + Vec4::splat(far[a]);
-            let meets = low.cmple(Vec4::splat(hi[a])) & Vec4::splat(lo[a]).cmple(high);
             let d = low.max(Vec4::ZERO).max(-high);
-            (meets, d * d)
+            (d.cmple(Vec4::splat(reach[a])), d * d)
         };
         let (mx, dx) = axis(0);
         let (my, dy) = axis(1);
