@@ -2,6 +2,10 @@
 
 use std::path::PathBuf;
 
+use pickcube::{EntityFilter, RegionShape};
+
+use crate::cursor::Stream;
+
 /// Options after the scenario name.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Options {
@@ -20,6 +24,14 @@ pub struct Options {
     pub meshes: Vec<PathBuf>,
     /// (anchors) Only these systems (plus the `pickcube` reference), e.g. for profiling.
     pub only: Option<Vec<String>>,
+    /// (profile) Only these cursor streams, by name.
+    pub streams: Option<Vec<String>>,
+    /// (profile) Cursors with the coherence cache off.
+    pub fresh: bool,
+    /// (profile) The request's entity filter instead of all kinds.
+    pub filter: Option<EntityFilter>,
+    /// (profile) The request's region shape instead of the cube.
+    pub shape: Option<RegionShape>,
 }
 
 /// Options help text.
@@ -31,7 +43,11 @@ pub const OPTIONS_HELP: &str = "\
   --checks N         queries per stream compared with the brute-force oracle
                      (default: all at 10k, hundreds at 100k, dozens beyond; 0 = skip)
   --mesh FILE        (anchors) also run on this OBJ/OFF/STL/PLY mesh; repeatable
-  --only LIST        (anchors) only these systems, e.g. pickcube,embree (pickcube always runs)";
+  --only LIST        (anchors) only these systems, e.g. pickcube,embree (pickcube always runs)
+  --streams LIST     (profile) only these cursor streams, e.g. cursor_path,haptic_1khz
+  --fresh            (profile) cursors with the coherence cache off
+  --filter KIND      (profile) pick only vertex, edge or face (default: all kinds)
+  --shape SHAPE      (profile) cube (default) or sphere";
 
 /// Parses `10k`, `1M`, `4m`, `250000`, `1.5M` as a count.
 pub fn parse_count(text: &str) -> Result<usize, String> {
@@ -95,6 +111,41 @@ pub fn parse(args: &[String]) -> Result<Options, String> {
                 };
                 options.checks = Some(checks);
             }
+            "--streams" => {
+                let list: Vec<String> = value("--streams")?
+                    .split(',')
+                    .map(|s| s.trim().to_string())
+                    .collect();
+                if let Some(bad) = list
+                    .iter()
+                    .find(|n| !Stream::ALL.iter().any(|s| s.name() == n.as_str()))
+                {
+                    let known: Vec<&str> = Stream::ALL.iter().map(|s| s.name()).collect();
+                    return Err(format!(
+                        "unknown stream `{bad}` (streams: {})",
+                        known.join(", ")
+                    ));
+                }
+                options.streams = Some(list);
+            }
+            "--fresh" => options.fresh = true,
+            "--filter" => {
+                options.filter = Some(match value("--filter")?.as_str() {
+                    "vertex" => EntityFilter::VERTEX,
+                    "edge" => EntityFilter::EDGE,
+                    "face" => EntityFilter::FACE,
+                    other => {
+                        return Err(format!("unknown filter `{other}` (vertex, edge or face)"));
+                    }
+                })
+            }
+            "--shape" => {
+                options.shape = Some(match value("--shape")?.as_str() {
+                    "cube" => RegionShape::Cube,
+                    "sphere" => RegionShape::Sphere,
+                    other => return Err(format!("unknown shape `{other}` (cube or sphere)")),
+                })
+            }
             other => return Err(format!("unknown option `{other}`")),
         }
     }
@@ -129,6 +180,26 @@ mod tests {
         assert_eq!(o.json, Some(PathBuf::from("a.json")));
         assert_eq!(o.sizes, Some(vec![10_000, 1_000_000]));
         assert!(parse(&strings(&["--json"])).is_err());
+        let o = parse(&strings(&[
+            "--streams",
+            "cursor_path,haptic_1khz",
+            "--fresh",
+            "--filter",
+            "face",
+            "--shape",
+            "sphere",
+        ]))
+        .unwrap();
+        assert_eq!(
+            o.streams,
+            Some(vec!["cursor_path".to_string(), "haptic_1khz".to_string()])
+        );
+        assert!(o.fresh);
+        assert_eq!(o.filter, Some(EntityFilter::FACE));
+        assert_eq!(o.shape, Some(RegionShape::Sphere));
+        assert!(parse(&strings(&["--streams", "jog"])).is_err());
+        assert!(parse(&strings(&["--filter", "corner"])).is_err());
+        assert!(parse(&strings(&["--shape", "cone"])).is_err());
         assert!(parse(&strings(&["--bogus"])).is_err());
     }
 }

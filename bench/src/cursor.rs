@@ -31,7 +31,7 @@ pub const HAPTIC_STEP: f64 = 0.01;
 
 /// The streams.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Stream {
+pub(crate) enum Stream {
     /// One cursor walking 0.25·pd per step along the surface.
     CursorPath,
     /// Two hands, each its own cursor and path, picks alternating.
@@ -47,7 +47,7 @@ enum Stream {
 }
 
 impl Stream {
-    const ALL: [Stream; 6] = [
+    pub(crate) const ALL: [Stream; 6] = [
         Stream::CursorPath,
         Stream::TwoHands,
         Stream::Haptic,
@@ -56,7 +56,7 @@ impl Stream {
         Stream::Rays,
     ];
 
-    fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Stream::CursorPath => "cursor_path",
             Stream::TwoHands => "two_hands_90hz",
@@ -67,7 +67,7 @@ impl Stream {
         }
     }
 
-    fn hands(self) -> usize {
+    pub(crate) fn hands(self) -> usize {
         if self == Stream::TwoHands { 2 } else { 1 }
     }
 
@@ -83,7 +83,13 @@ impl Stream {
             }
     }
 
-    fn generate(self, torus: &BumpyTorus, count: usize, pd: f64, seed_offset: u64) -> Vec<Step> {
+    pub(crate) fn generate(
+        self,
+        torus: &BumpyTorus,
+        count: usize,
+        pd: f64,
+        seed_offset: u64,
+    ) -> Vec<Step> {
         let seed = self.seed() + seed_offset;
         let points = |v: Vec<DVec3>| v.into_iter().map(|p| Step::Point(0, p)).collect();
         match self {
@@ -133,13 +139,13 @@ impl Stream {
 
 /// One pick of a stream: by which cursor (hand), at a point or along a ray.
 #[derive(Clone, Copy, Debug)]
-enum Step {
+pub(crate) enum Step {
     Point(usize, DVec3),
     Ray(usize, Ray),
 }
 
 impl Step {
-    fn pick(&self, cursors: &mut [Cursor], snapshot: &Snapshot) -> Option<Hit> {
+    pub(crate) fn pick(&self, cursors: &mut [Cursor], snapshot: &Snapshot) -> Option<Hit> {
         match *self {
             Step::Point(hand, p) => cursors[hand].pick(snapshot, p).expect("valid pick"),
             Step::Ray(hand, ref r) => cursors[hand].pick_ray(snapshot, r).expect("valid ray"),
@@ -164,7 +170,7 @@ fn brief(hit: &Option<Hit>) -> String {
     }
 }
 
-fn cursors(request: &PickRequest, hands: usize, coherence: bool) -> Vec<Cursor> {
+pub(crate) fn cursors(request: &PickRequest, hands: usize, coherence: bool) -> Vec<Cursor> {
     (0..hands)
         .map(|_| {
             Cursor::with_options(
@@ -179,7 +185,7 @@ fn cursors(request: &PickRequest, hands: usize, coherence: bool) -> Vec<Cursor> 
         .collect()
 }
 
-fn total_stats(cursors: &[Cursor]) -> CursorStats {
+pub(crate) fn total_stats(cursors: &[Cursor]) -> CursorStats {
     cursors.iter().fold(CursorStats::default(), |a, c| {
         let s = c.stats();
         CursorStats {

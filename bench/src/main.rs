@@ -20,6 +20,7 @@ mod embree;
 mod ffi;
 mod machine;
 mod meshio;
+mod profile;
 mod report;
 mod rng;
 mod scaling;
@@ -71,6 +72,12 @@ const SCENARIOS: &[Scenario] = &[
         summary: "snapping with every mode on along a path over a 1M-triangle CAD plate, against a plain pick",
         run: Some(snap::run),
         table: report::table,
+    },
+    Scenario {
+        name: "profile",
+        summary: "cursor streams picked once each, for callgrind (`--toggle-collect=pickcube_bench::profile::pick_steps`)",
+        run: Some(profile::run),
+        table: |_| String::new(),
     },
 ];
 
