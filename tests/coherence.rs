@@ -80,30 +80,65 @@ fn walk(seed: u64, offset: DVec3) {
     }
 }
 
-/// Rays from a fixed eye along a coherent mouse path, with a cached cursor: every step equals
-/// the brute-force ray pick.
+/// Rays along a coherent mouse path (a fixed eye) or a controller's sweep (a moving eye),
+/// through random scenes edited between steps, with a cached cursor: every step equals the
+/// brute-force ray pick, and bit for bit the same cursor's pick with the cache off.
 fn ray_walk(seed: u64, offset: DVec3) {
     let mut rng = Rng::new(seed);
     let mut scene = random_scene(&mut rng, offset);
-    let snapshot = scene.scene.commit();
+    let mut snapshot = scene.scene.commit();
     let request = random_request(&mut rng);
     let mut cached = Cursor::new(request).unwrap();
-    let eye = offset + rng.vec(-6.0, 6.0);
+    let mut fresh = uncached(request);
+    let mut eye = offset + rng.vec(-6.0, 6.0);
+    let eye_velocity = if rng.chance(0.5) {
+        DVec3::ZERO
+    } else {
+        rng.vec(-1.0, 1.0) * 0.03
+    };
     let mut target = offset + rng.vec(-2.0, 2.0);
-    let velocity = rng.vec(-1.0, 1.0) * 0.05;
-    for step in 0..120 {
-        target += velocity + rng.vec(-1.0, 1.0) * 0.01;
+    let mut velocity = rng.vec(-1.0, 1.0) * rng.range(0.002, 0.05);
+    for step in 0..150 {
+        match rng.below(25) {
+            0 => target = offset + rng.vec(-2.0, 2.0), // a jump
+            1 => velocity = rng.vec(-1.0, 1.0) * rng.range(0.002, 0.05),
+            _ => {}
+        }
+        target += velocity + rng.vec(-1.0, 1.0) * 0.002;
+        eye += eye_velocity;
         let mut ray = Ray::new(eye, target - eye);
         if step % 17 == 16 {
             ray.max_distance = rng.range(0.5, 8.0);
         }
+        if step % 29 == 28 {
+            // An edit: move, hide, re-show or remove an object, or add one.
+            let ids: Vec<_> = snapshot.objects().map(|o| o.id()).collect();
+            if !ids.is_empty() && rng.chance(0.8) {
+                let id = ids[rng.below(ids.len())];
+                match rng.below(4) {
+                    0 => scene.scene.set_transform(id, {
+                        let mut t = random_transform(&mut rng);
+                        t.translation += offset;
+                        t
+                    }),
+                    1 => scene.scene.set_mask(id, 0),
+                    2 => scene.scene.set_mask(id, u32::MAX),
+                    _ => scene.scene.remove_object(id),
+                }
+                .unwrap();
+            } else {
+                let mesh = scene.meshes[rng.below(scene.meshes.len())].0;
+                let mut t = random_transform(&mut rng);
+                t.translation += offset;
+                scene.scene.add_object(mesh, t, 99).unwrap();
+            }
+            snapshot = scene.scene.commit();
+        }
         let got = cached.pick_ray(&snapshot, &ray).unwrap();
+        let context = format!("seed {seed}, ray step {step} {ray:?}, {request:?}");
+        assert_eq!(got, fresh.pick_ray(&snapshot, &ray).unwrap(), "{context}");
         let want = oracle::pick_ray(&snapshot, &request, &ray).unwrap();
-        assert_same_hit(
-            got.as_ref(),
-            want.as_ref(),
-            &format!("seed {seed}, ray step {step} {ray:?}, {request:?}"),
-        );
+        assert_same_hit(got.as_ref(), want.as_ref(), &context);
     }
 }
 
@@ -113,6 +148,11 @@ proptest! {
     #[test]
     fn cached_ray_picks_equal_brute_force_along_mouse_paths(seed in any::<u64>()) {
         ray_walk(seed, DVec3::ZERO);
+    }
+
+    #[test]
+    fn cached_ray_picks_equal_brute_force_far_from_the_origin(seed in any::<u64>()) {
+        ray_walk(seed, DVec3::new(-3.0e7, 1.0e7, 2.0e6));
     }
 
     #[test]
