@@ -24,6 +24,37 @@ fn uncached(request: PickRequest) -> Cursor {
     .unwrap()
 }
 
+/// An edit between steps: move, hide, re-show or remove an object, or add one; returns the
+/// new snapshot.
+fn random_edit(
+    rng: &mut Rng,
+    scene: &mut RandomScene,
+    snapshot: &Snapshot,
+    offset: DVec3,
+) -> std::sync::Arc<Snapshot> {
+    let ids: Vec<_> = snapshot.objects().map(|o| o.id()).collect();
+    if !ids.is_empty() && rng.chance(0.8) {
+        let id = ids[rng.below(ids.len())];
+        match rng.below(4) {
+            0 => scene.scene.set_transform(id, {
+                let mut t = random_transform(rng);
+                t.translation += offset;
+                t
+            }),
+            1 => scene.scene.set_mask(id, 0),
+            2 => scene.scene.set_mask(id, u32::MAX),
+            _ => scene.scene.remove_object(id),
+        }
+        .unwrap();
+    } else {
+        let mesh = scene.meshes[rng.below(scene.meshes.len())].0;
+        let mut t = random_transform(rng);
+        t.translation += offset;
+        scene.scene.add_object(mesh, t, 99).unwrap();
+    }
+    scene.scene.commit()
+}
+
 fn walk(seed: u64, offset: DVec3) {
     let mut rng = Rng::new(seed);
     let mut scene = random_scene(&mut rng, offset);
@@ -47,28 +78,7 @@ fn walk(seed: u64, offset: DVec3) {
         }
         position += velocity;
         if step % 23 == 22 {
-            // An edit: move, hide, re-show or remove an object, or add one.
-            let ids: Vec<_> = snapshot.objects().map(|o| o.id()).collect();
-            if !ids.is_empty() && rng.chance(0.8) {
-                let id = ids[rng.below(ids.len())];
-                match rng.below(4) {
-                    0 => scene.scene.set_transform(id, {
-                        let mut t = random_transform(&mut rng);
-                        t.translation += offset;
-                        t
-                    }),
-                    1 => scene.scene.set_mask(id, 0),
-                    2 => scene.scene.set_mask(id, u32::MAX),
-                    _ => scene.scene.remove_object(id),
-                }
-                .unwrap();
-            } else {
-                let mesh = scene.meshes[rng.below(scene.meshes.len())].0;
-                let mut t = random_transform(&mut rng);
-                t.translation += offset;
-                scene.scene.add_object(mesh, t, 99).unwrap();
-            }
-            snapshot = scene.scene.commit();
+            snapshot = random_edit(&mut rng, &mut scene, &snapshot, offset);
         }
         let got = cached.pick(&snapshot, position).unwrap();
         let want = oracle::pick(&snapshot, &request, position).unwrap();
@@ -111,28 +121,7 @@ fn ray_walk(seed: u64, offset: DVec3) {
             ray.max_distance = rng.range(0.5, 8.0);
         }
         if step % 29 == 28 {
-            // An edit: move, hide, re-show or remove an object, or add one.
-            let ids: Vec<_> = snapshot.objects().map(|o| o.id()).collect();
-            if !ids.is_empty() && rng.chance(0.8) {
-                let id = ids[rng.below(ids.len())];
-                match rng.below(4) {
-                    0 => scene.scene.set_transform(id, {
-                        let mut t = random_transform(&mut rng);
-                        t.translation += offset;
-                        t
-                    }),
-                    1 => scene.scene.set_mask(id, 0),
-                    2 => scene.scene.set_mask(id, u32::MAX),
-                    _ => scene.scene.remove_object(id),
-                }
-                .unwrap();
-            } else {
-                let mesh = scene.meshes[rng.below(scene.meshes.len())].0;
-                let mut t = random_transform(&mut rng);
-                t.translation += offset;
-                scene.scene.add_object(mesh, t, 99).unwrap();
-            }
-            snapshot = scene.scene.commit();
+            snapshot = random_edit(&mut rng, &mut scene, &snapshot, offset);
         }
         let got = cached.pick_ray(&snapshot, &ray).unwrap();
         let context = format!("seed {seed}, ray step {step} {ray:?}, {request:?}");
