@@ -209,6 +209,26 @@ fn results(
     steps.iter().map(|s| s.pick(&mut cs, snapshot)).collect()
 }
 
+/// A stream's warm-up steps: 200 from the warm-up seed, not among the measured ones.
+pub(crate) fn warm_up_steps(stream: Stream, torus: &BumpyTorus, pd: f64) -> Vec<Step> {
+    stream.generate(torus, 200, pd, streams::seeds::WARM_UP)
+}
+
+/// Picks the warm-up steps with cursors of their own, then drops them: the mesh and the code
+/// are in the CPU caches, and the measured cursors still start with empty coherence caches.
+pub(crate) fn warm(
+    snapshot: &Snapshot,
+    request: &PickRequest,
+    stream: Stream,
+    steps: &[Step],
+    coherence: bool,
+) {
+    let mut cs = cursors(request, stream.hands(), coherence);
+    for s in steps {
+        black_box(s.pick(&mut cs, snapshot));
+    }
+}
+
 /// One timed run through fresh cursors: statistics of all steps, of the marked steps, and
 /// the cursors' counters.
 fn timed(
@@ -219,10 +239,7 @@ fn timed(
     warm_up: &[Step],
     coherence: bool,
 ) -> (LatencyStats, LatencyStats, CursorStats) {
-    let mut warm = cursors(request, stream.hands(), coherence);
-    for s in warm_up {
-        black_box(s.pick(&mut warm, snapshot));
-    }
+    warm(snapshot, request, stream, warm_up, coherence);
     let mut cs = cursors(request, stream.hands(), coherence);
     let indexed: Vec<(usize, Step)> = steps.iter().copied().enumerate().collect();
     let (all, classes) = timing::time_each_classified(&indexed, 2, |(i, s)| {
@@ -412,7 +429,7 @@ pub fn run(options: &Options) -> Vec<Record> {
         let checks = plan.oracle_checks(triangles, options.quick);
         for stream in Stream::ALL {
             let steps = stream.generate(&torus, plan.queries, pd, 0);
-            let warm_up = stream.generate(&torus, 200, pd, 0x7761_726d_0000);
+            let warm_up = warm_up_steps(stream, &torus, pd);
             // Verification: all steps cached vs uncached, a sample vs the oracle.
             let ((uncached, cached, differ, bitwise, oracle_mismatches, checked), check_ms) =
                 timing::time_ms(|| {

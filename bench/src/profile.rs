@@ -21,7 +21,9 @@ use std::time::Instant;
 use pickcube::{Cursor, EntityFilter, PickRequest, Snapshot};
 
 use crate::cli::Options;
-use crate::cursor::{PICK_DISTANCE_FRACTION, Step, Stream, cursors, total_stats};
+use crate::cursor::{
+    PICK_DISTANCE_FRACTION, Step, Stream, cursors, total_stats, warm, warm_up_steps,
+};
 use crate::report::Record;
 use crate::scaling::build_scene;
 use crate::torus::{BumpyTorus, TorusMesh};
@@ -80,12 +82,9 @@ pub fn run(options: &Options) -> Vec<Record> {
         };
         for &stream in &streams {
             let steps = stream.generate(&torus, queries, pd, 0);
-            let warm_up = stream.generate(&torus, 200, pd, 0x7761_726d_0000);
-            let mut warm = cursors(&request, stream.hands(), !options.fresh);
             // Not through `pick_steps`, so a profiler collecting it skips the warm-up.
-            for s in &warm_up {
-                black_box(s.pick(&mut warm, snapshot));
-            }
+            let warm_up = warm_up_steps(stream, &torus, pd);
+            warm(snapshot, &request, stream, &warm_up, !options.fresh);
             let mut cs = cursors(&request, stream.hands(), !options.fresh);
             let start = Instant::now();
             let hits = pick_steps(&steps, &mut cs, snapshot);
