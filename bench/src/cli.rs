@@ -28,6 +28,8 @@ pub struct Options {
     pub streams: Option<Vec<String>>,
     /// (profile) Cursors with the coherence cache off.
     pub fresh: bool,
+    /// (profile) Ray steps as raycasts: the first surface hit alone, no pick at it.
+    pub raycast: bool,
     /// (profile) The request's entity filter instead of all kinds.
     pub filter: Option<EntityFilter>,
     /// (profile) The request's region shape instead of the cube.
@@ -46,6 +48,7 @@ pub const OPTIONS_HELP: &str = "\
   --only LIST        (anchors) only these systems, e.g. pickcube,embree (pickcube always runs)
   --streams LIST     (profile) only these cursor streams, e.g. cursor_path,haptic_1khz
   --fresh            (profile) cursors with the coherence cache off
+  --raycast          (profile) ray steps find the first surface hit alone (no pick at it)
   --filter KIND      (profile) pick only vertex, edge or face (default: all kinds)
   --shape SHAPE      (profile) cube (default) or sphere";
 
@@ -129,6 +132,7 @@ pub fn parse(args: &[String]) -> Result<Options, String> {
                 options.streams = Some(list);
             }
             "--fresh" => options.fresh = true,
+            "--raycast" => options.raycast = true,
             "--filter" => {
                 options.filter = Some(match value("--filter")?.as_str() {
                     "vertex" => EntityFilter::VERTEX,
@@ -184,6 +188,7 @@ mod tests {
             "--streams",
             "cursor_path,haptic_1khz",
             "--fresh",
+            "--raycast",
             "--filter",
             "face",
             "--shape",
@@ -195,6 +200,7 @@ mod tests {
             Some(vec!["cursor_path".to_string(), "haptic_1khz".to_string()])
         );
         assert!(o.fresh);
+        assert!(o.raycast);
         assert_eq!(o.filter, Some(EntityFilter::FACE));
         assert_eq!(o.shape, Some(RegionShape::Sphere));
         assert!(parse(&strings(&["--streams", "jog"])).is_err());

@@ -13,7 +13,8 @@
 //! percentiles; use `cursor` for timings) and the cursors' statistics. No oracle checks: the
 //! `cursor` scenario checks the same streams. `--fresh` turns the coherence cache off;
 //! `--filter` and `--shape` change the request (`--filter face --shape sphere` is the
-//! anchors' nearest-face question).
+//! anchors' nearest-face question); `--raycast` makes the ray steps raycasts (the first
+//! surface hit alone, Embree's `rtcIntersect1` question).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -30,10 +31,21 @@ use crate::torus::{BumpyTorus, TorusMesh};
 
 /// Picks every step with the cursors (one per hand): the loop to collect in a profiler.
 #[inline(never)]
-pub fn pick_steps(steps: &[Step], cursors: &mut [Cursor], snapshot: &Snapshot) -> usize {
+pub fn pick_steps(
+    steps: &[Step],
+    cursors: &mut [Cursor],
+    snapshot: &Snapshot,
+    raycast: bool,
+) -> usize {
     let mut hits = 0;
     for s in steps {
-        if black_box(s.pick(cursors, snapshot)).is_some() {
+        let hit = match s {
+            Step::Ray(hand, ray) if raycast => {
+                cursors[*hand].raycast(snapshot, ray).expect("valid ray")
+            }
+            _ => s.pick(cursors, snapshot),
+        };
+        if black_box(hit).is_some() {
             hits += 1;
         }
     }
@@ -58,7 +70,7 @@ pub fn run(options: &Options) -> Vec<Record> {
         .collect();
     println!(
         "profile: bumpy torus, pick distance {}% of the diagonal, {queries} picks per stream, \
-         cache {}, filter {}, shape {:?}; collect `pickcube_bench::profile::pick_steps`",
+         cache {}, filter {}, shape {:?}{}; collect `pickcube_bench::profile::pick_steps`",
         PICK_DISTANCE_FRACTION * 100.0,
         if options.fresh { "off" } else { "on" },
         match options.filter {
@@ -68,6 +80,11 @@ pub fn run(options: &Options) -> Vec<Record> {
             Some(_) => "face",
         },
         options.shape.unwrap_or_default(),
+        if options.raycast {
+            ", rays as raycasts"
+        } else {
+            ""
+        },
     );
     for &size in &sizes {
         let mesh = TorusMesh::with_triangles(&torus, size);
@@ -87,7 +104,7 @@ pub fn run(options: &Options) -> Vec<Record> {
             warm(snapshot, &request, stream, &warm_up, !options.fresh);
             let mut cs = cursors(&request, stream.hands(), !options.fresh);
             let start = Instant::now();
-            let hits = pick_steps(&steps, &mut cs, snapshot);
+            let hits = pick_steps(&steps, &mut cs, snapshot, options.raycast);
             let mean_us = start.elapsed().as_secs_f64() * 1e6 / steps.len().max(1) as f64;
             let stats = total_stats(&cs);
             let picks = stats.picks.max(1) as f64;
