@@ -553,6 +553,12 @@ pub(crate) struct RayQuery {
     /// `|1/dir|·3·(extent + |origin|)`) stay far from `f32` overflow. Rays with zero or tiny
     /// direction components take [`ray_entries8`], whose differences come before the products.
     folded: bool,
+    /// Per axis, whether the direction is negative there: the ray enters a slab through its
+    /// upper plane. Chosen once per ray, so the folded test indexes each node's entry and exit
+    /// rows instead of comparing per node.
+    backwards: [bool; 3],
+    /// Per axis, the slack as a ray parameter (`slack·|1/dir|`), for the folded test.
+    widen: Vec3A,
     t_max: f32,
     /// Added to every node box: covers the rounding of the origin and of the box planes.
     slack: f32,
@@ -564,6 +570,9 @@ impl RayQuery {
     pub(crate) fn new(origin: DVec3, dir: DVec3, t_max: f64, extent: f64) -> Self {
         let o = origin.as_vec3a();
         let inv = dir.recip().as_vec3a();
+        // The folded slab test rounds four times over terms up to about three times
+        // `extent + |origin|` (see `ray_entries8_folded`): 4e-6 is over five times that.
+        let slack = 4e-6 * (o.abs().max_element() + extent as f32) + f32::MIN_POSITIVE;
         Self {
             origin: o,
             inv_dir: inv,
@@ -571,14 +580,14 @@ impl RayQuery {
             folded: inv.is_finite()
                 && inv.abs().max_element() * (o.abs().max_element() + extent as f32)
                     < f32::MAX / 1024.0,
+            backwards: [inv.x < 0.0, inv.y < 0.0, inv.z < 0.0],
+            widen: slack * inv.abs(),
             t_max: if t_max.is_finite() {
                 (t_max as f32).max(0.0) * (1.0 + 4.0 * f32::EPSILON) + f32::MIN_POSITIVE
             } else {
                 f32::INFINITY
             },
-            // The folded slab test rounds four times over terms up to about three times
-            // `extent + |origin|` (see `ray_entries8_folded`): 4e-6 is over five times that.
-            slack: 4e-6 * (o.abs().max_element() + extent as f32) + f32::MIN_POSITIVE,
+            slack,
         }
     }
 }
@@ -597,8 +606,8 @@ fn lanes_f32(q: &[u8; 8]) -> [f32; 8] {
 /// [`ray_entries8`] with the dequantization folded into the slab parameters, for rays whose
 /// `1/dir` is finite and not huge (`RayQuery::folded`): per axis and node,
 /// `t = (scale·inv)·q + (p − o)·inv ∓ slack·|inv|`, one multiply-add per plane and child, with
-/// the near and far planes chosen once by the sign of `inv` instead of a compare and swap per
-/// child.
+/// the near and far planes chosen by the sign of `inv` (once per ray, in [`RayQuery`]) instead
+/// of a compare and swap per child, and the per-node terms for the three axes in one vector.
 ///
 /// Rounding: each parameter is within four roundings of terms bounded by
 /// `|p − o| + |scale·q| ≤ 3·(extent + |origin|)` (times `|inv|`); with the roundings of the
@@ -610,27 +619,28 @@ fn lanes_f32(q: &[u8; 8]) -> [f32; 8] {
 /// child), which is why such rays take [`ray_entries8`].
 #[inline(always)]
 fn ray_entries8_folded(node: &CwBvhNode, q: &RayQuery) -> [f32; 8] {
-    let extent = node.compute_extent();
+    // Per axis at once: the planes' step and the node origin as ray parameters, and the
+    // latter widened by the slack towards entry and exit.
+    let step = node.compute_extent() * q.inv_dir;
+    let base = (Vec3A::from(node.p) - q.origin) * q.inv_dir;
+    let (base_near, base_far) = (base - q.widen, base + q.widen);
     // Lanes 0..4 and 4..8 as two SSE-width vectors (glam's `Vec4` is one register).
     let mut near = [Vec4::ZERO; 2];
     let mut far = [Vec4::splat(q.t_max); 2];
     let axes = [
-        (&node.child_min_x, &node.child_max_x, node.p.x, extent.x),
-        (&node.child_min_y, &node.child_max_y, node.p.y, extent.y),
-        (&node.child_min_z, &node.child_max_z, node.p.z, extent.z),
+        [&node.child_min_x, &node.child_max_x],
+        [&node.child_min_y, &node.child_max_y],
+        [&node.child_min_z, &node.child_max_z],
     ];
-    for (a, (q_lo, q_hi, origin, scale)) in axes.into_iter().enumerate() {
-        let inv = q.inv_dir[a];
-        let (q_near, q_far) = if inv >= 0.0 {
-            (q_lo, q_hi)
-        } else {
-            (q_hi, q_lo)
-        };
-        let step = Vec4::splat(scale * inv);
-        let base = (origin - q.origin[a]) * inv;
-        let widen = q.slack * inv.abs();
-        let (base_near, base_far) = (Vec4::splat(base - widen), Vec4::splat(base + widen));
-        let (q_near, q_far) = (lanes_f32(q_near), lanes_f32(q_far));
+    for (a, planes) in axes.into_iter().enumerate() {
+        // A ray running backwards along the axis enters through the upper plane.
+        let back = usize::from(q.backwards[a]);
+        let (q_near, q_far) = (lanes_f32(planes[back]), lanes_f32(planes[1 - back]));
+        let (step, base_near, base_far) = (
+            Vec4::splat(step[a]),
+            Vec4::splat(base_near[a]),
+            Vec4::splat(base_far[a]),
+        );
         for h in 0..2 {
             let t_in = step * Vec4::from_slice(&q_near[4 * h..]) + base_near;
             let t_out = step * Vec4::from_slice(&q_far[4 * h..]) + base_far;
