@@ -112,7 +112,7 @@ pub fn pick_all(snapshot: &Snapshot, request: &PickRequest, position: DVec3) -> 
                 let distance = q.length();
                 if frame.meets_triangle(a, b, cc, distance) {
                     let triangle = trees.face_triangles[i];
-                    let face = mesh.topology.triangle_faces[triangle as usize];
+                    let face = trees.face_elements[i];
                     let mut hit = base_hit(
                         instance,
                         EntityKind::Face,
@@ -266,7 +266,7 @@ fn triangle_hit(
     point: DVec3,
 ) -> Hit {
     let triangle = instance.mesh.trees.face_triangles[slot];
-    let face = instance.mesh.topology.triangle_faces[triangle as usize];
+    let face = instance.mesh.trees.face_elements[slot];
     let mut hit = base_hit(instance, kind, face, triangle, distance, -1.0, point);
     hit.normal = face_normal(instance, instance.mesh.trees.face_corners[slot]);
     hit

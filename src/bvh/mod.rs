@@ -11,7 +11,7 @@ use obvhs::{
     cwbvh::node::CwBvhNode, ploc::PlocBuilder,
 };
 
-use crate::mesh::Topology;
+use crate::mesh::{Topology, TriangleFacts};
 
 mod collapse;
 
@@ -240,12 +240,17 @@ impl EntityTrees {
         }
     }
 
-    pub(crate) fn build(positions: &[Vec3], triangles: &[[u32; 3]], topology: &Topology) -> Self {
+    pub(crate) fn build(
+        positions: &[Vec3],
+        triangles: &[[u32; 3]],
+        topology: &Topology,
+        facts: &TriangleFacts,
+    ) -> Self {
         let p = |i: u32| positions[i as usize];
         let mut builder = TreeBuilder::default();
 
         let live: Vec<u32> = (0..triangles.len() as u32)
-            .filter(|&t| !topology.degenerate[t as usize])
+            .filter(|&t| !facts.degenerate[t as usize])
             .collect();
         builder.boxes.extend(live.iter().map(|&t| {
             let c = triangles[t as usize];
@@ -259,7 +264,7 @@ impl EntityTrees {
             .collect();
         let face_elements: Vec<u32> = face_triangles
             .iter()
-            .map(|&t| topology.triangle_faces[t as usize])
+            .map(|&t| facts.faces[t as usize])
             .collect();
 
         let mut segments = Vec::new();

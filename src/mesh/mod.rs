@@ -25,6 +25,7 @@ use crate::bvh::{EntityTrees, LocalAabb};
 use crate::error::{Error, ErrorKind, Result};
 
 pub use topology::Topology;
+pub(crate) use topology::TriangleFacts;
 
 /// Coordinates larger than this (after subtracting the mesh centre) are rejected: beyond it
 /// `f32` local storage loses more than about a millionth of the extent.
@@ -313,13 +314,13 @@ impl Mesh {
             .chunks_exact(3)
             .map(|t| [t[0], t[1], t[2]])
             .collect();
-        let topology = Topology::derive(desc, &positions, &triangles)?;
+        let (topology, facts) = Topology::derive(desc, &positions, &triangles)?;
         let closed = match desc.closed {
             Closedness::Auto => topology.auto_closed,
             Closedness::Closed => !triangles.is_empty(),
             Closedness::Open => false,
         };
-        let trees = EntityTrees::build(&positions, &triangles, &topology);
+        let trees = EntityTrees::build(&positions, &triangles, &topology, &facts);
         let bounds = trees.bounds();
         Ok(Arc::new(Mesh {
             centre,

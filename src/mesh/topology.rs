@@ -14,10 +14,6 @@ pub struct Topology {
     pub(crate) edge_offsets: Vec<u32>,
     /// Position indices along all polylines.
     pub(crate) edge_points: Vec<u32>,
-    /// Face id of each triangle (input order).
-    pub(crate) triangle_faces: Vec<u32>,
-    /// Whether each triangle has zero area (never reported as a face hit).
-    pub(crate) degenerate: Vec<bool>,
     /// Number of distinct faces.
     pub(crate) face_count: usize,
     /// Every edge shared by an even, non-zero number of triangles.
@@ -29,16 +25,27 @@ pub struct Topology {
     pub(crate) features_on_faces: bool,
 }
 
+/// What the derivation finds per triangle (input order) that only the tree build needs: the
+/// face trees keep each live triangle's face id in their leaf slots, so the mesh does not
+/// hold these (5 bytes per triangle).
+pub(crate) struct TriangleFacts {
+    /// Face id of each triangle.
+    pub(crate) faces: Vec<u32>,
+    /// Whether each triangle has zero area (never reported as a face hit, so in no tree).
+    pub(crate) degenerate: Vec<bool>,
+}
+
 /// `u32::MAX` marks "no neighbour" in adjacency arrays.
 const NONE: u32 = u32::MAX;
 
 impl Topology {
-    /// Derives the entities from a validated description.
+    /// Derives the entities from a validated description, with the per-triangle facts the
+    /// tree build needs.
     pub(crate) fn derive(
         desc: &MeshDesc<'_>,
         positions: &[Vec3],
         triangles: &[[u32; 3]],
-    ) -> Result<Self> {
+    ) -> Result<(Self, TriangleFacts)> {
         let weld = weld_identical_positions(positions);
         let (degenerate, normals) = degeneracy_and_normals(positions, &weld, triangles);
 
@@ -115,26 +122,24 @@ impl Topology {
             }
         };
 
-        Ok(Topology {
+        let topology = Topology {
             vertices,
             edge_offsets,
             edge_points,
-            triangle_faces,
-            degenerate,
             face_count,
             auto_closed,
             features_on_faces: desc.edges.is_none() && desc.vertices.is_none() && !isolated,
-        })
+        };
+        let facts = TriangleFacts {
+            faces: triangle_faces,
+            degenerate,
+        };
+        Ok((topology, facts))
     }
 
     /// Bytes held.
     pub(crate) fn memory_bytes(&self) -> usize {
-        (self.vertices.capacity()
-            + self.edge_offsets.capacity()
-            + self.edge_points.capacity()
-            + self.triangle_faces.capacity())
-            * 4
-            + self.degenerate.capacity()
+        (self.vertices.capacity() + self.edge_offsets.capacity() + self.edge_points.capacity()) * 4
     }
 
     /// Number of polylines.
