@@ -65,7 +65,7 @@ pub fn pick_all(snapshot: &Snapshot, request: &PickRequest, position: DVec3) -> 
         let trees = &mesh.trees;
         let mut hits: Vec<Hit> = Vec::new();
         if request.filter.contains(EntityKind::Vertex) {
-            for &v in &mesh.topology.vertices {
+            for &v in &mesh.trees.vertex_points {
                 let q = object.vertex(v);
                 let distance = q.length();
                 if frame.contains_point(q, distance) {
@@ -309,7 +309,7 @@ pub fn pick_ray(snapshot: &Snapshot, request: &PickRequest, ray: &Ray) -> Result
         let mesh = &instance.mesh;
         let w = |k: u32| to_frame.transform_point3(mesh.positions[k as usize].as_dvec3());
         if want_vertex {
-            for &v in &mesh.topology.vertices {
+            for &v in &mesh.trees.vertex_points {
                 let q = w(v);
                 let t = q.dot(dir).max(0.0);
                 let distance = (q - dir * t).length();

@@ -11,7 +11,7 @@ use obvhs::{
     cwbvh::node::CwBvhNode, ploc::PlocBuilder,
 };
 
-use crate::mesh::{Topology, TriangleFacts};
+use crate::mesh::{Topology, TreeInputs};
 
 mod collapse;
 
@@ -42,18 +42,6 @@ impl LocalAabb {
             max: self.max.max(other.max),
         }
     }
-}
-
-/// A segment of an edge polyline, in leaf order.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct SegmentRef {
-    /// Position indices of the two ends.
-    pub a: u32,
-    pub b: u32,
-    /// Edge (polyline) id.
-    pub edge: u32,
-    /// Index of the segment within its polyline.
-    pub segment: u32,
 }
 
 /// A tree over primitives of one kind.
@@ -188,7 +176,11 @@ pub(crate) struct EntityTrees {
     /// not through it (two independent loads instead of two dependent cache misses per hit).
     pub face_elements: Vec<u32>,
     pub edges: WideTree,
-    pub edge_segments: Vec<SegmentRef>,
+    /// Each leaf slot's segment as the index of its first end in the topology's
+    /// `edge_points` (the second end follows it): 4 bytes a segment instead of a 16-byte
+    /// reference, for one more load per edge test. The polyline and the segment's index in
+    /// it are found from this index only for results (`Topology::segment_at`).
+    pub edge_segments: Vec<u32>,
     pub vertices: WideTree,
     /// Position index of each vertex entity, in leaf order.
     pub vertex_points: Vec<u32>,
@@ -244,13 +236,13 @@ impl EntityTrees {
         positions: &[Vec3],
         triangles: &[[u32; 3]],
         topology: &Topology,
-        facts: &TriangleFacts,
+        inputs: &TreeInputs,
     ) -> Self {
         let p = |i: u32| positions[i as usize];
         let mut builder = TreeBuilder::default();
 
         let live: Vec<u32> = (0..triangles.len() as u32)
-            .filter(|&t| !facts.degenerate[t as usize])
+            .filter(|&t| !inputs.degenerate[t as usize])
             .collect();
         builder.boxes.extend(live.iter().map(|&t| {
             let c = triangles[t as usize];
@@ -264,35 +256,22 @@ impl EntityTrees {
             .collect();
         let face_elements: Vec<u32> = face_triangles
             .iter()
-            .map(|&t| facts.faces[t as usize])
+            .map(|&t| inputs.faces[t as usize])
             .collect();
 
-        let mut segments = Vec::new();
-        for e in 0..topology.edge_count() {
-            let pts = topology.edge(e);
-            for (s, w) in pts.windows(2).enumerate() {
-                segments.push(SegmentRef {
-                    a: w[0],
-                    b: w[1],
-                    edge: e as u32,
-                    segment: s as u32,
-                });
-            }
-        }
-        builder
-            .boxes
-            .extend(segments.iter().map(|s| aabb_of(&[p(s.a), p(s.b)])));
+        let segments: Vec<u32> = topology.segments().collect();
+        builder.boxes.extend(segments.iter().map(|&k| {
+            let (a, b) = topology.segment_ends(k);
+            aabb_of(&[p(a), p(b)])
+        }));
         let (edges, order) = WideTree::build_with(&mut builder, feature_build_params());
-        let edge_segments: Vec<SegmentRef> = order.iter().map(|&k| segments[k as usize]).collect();
+        let edge_segments: Vec<u32> = order.iter().map(|&k| segments[k as usize]).collect();
 
         builder
             .boxes
-            .extend(topology.vertices.iter().map(|&v| aabb_of(&[p(v)])));
+            .extend(inputs.vertices.iter().map(|&v| aabb_of(&[p(v)])));
         let (vertices, order) = WideTree::build_with(&mut builder, feature_build_params());
-        let vertex_points: Vec<u32> = order
-            .iter()
-            .map(|&k| topology.vertices[k as usize])
-            .collect();
+        let vertex_points: Vec<u32> = order.iter().map(|&k| inputs.vertices[k as usize]).collect();
 
         EntityTrees {
             faces,
@@ -320,7 +299,7 @@ impl EntityTrees {
             + self.face_corners.capacity() * 12
             + self.face_triangles.capacity() * 4
             + self.face_elements.capacity() * 4
-            + self.edge_segments.capacity() * std::mem::size_of::<SegmentRef>()
+            + self.edge_segments.capacity() * 4
             + self.vertex_points.capacity() * 4
     }
 }

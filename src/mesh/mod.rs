@@ -25,7 +25,7 @@ use crate::bvh::{EntityTrees, LocalAabb};
 use crate::error::{Error, ErrorKind, Result};
 
 pub use topology::Topology;
-pub(crate) use topology::TriangleFacts;
+pub(crate) use topology::{SegmentRef, TreeInputs};
 
 /// Coordinates larger than this (after subtracting the mesh centre) are rejected: beyond it
 /// `f32` local storage loses more than about a millionth of the extent.
@@ -314,13 +314,13 @@ impl Mesh {
             .chunks_exact(3)
             .map(|t| [t[0], t[1], t[2]])
             .collect();
-        let (topology, facts) = Topology::derive(desc, &positions, &triangles)?;
+        let (topology, inputs) = Topology::derive(desc, &positions, &triangles)?;
         let closed = match desc.closed {
             Closedness::Auto => topology.auto_closed,
             Closedness::Closed => !triangles.is_empty(),
             Closedness::Open => false,
         };
-        let trees = EntityTrees::build(&positions, &triangles, &topology, &facts);
+        let trees = EntityTrees::build(&positions, &triangles, &topology, &inputs);
         let bounds = trees.bounds();
         Ok(Arc::new(Mesh {
             centre,
@@ -345,7 +345,7 @@ impl Mesh {
 
     /// Number of vertex entities (pickable points).
     pub fn vertex_count(&self) -> usize {
-        self.topology.vertices.len()
+        self.trees.vertex_points.len()
     }
 
     /// Number of edge entities (polylines).

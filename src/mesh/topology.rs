@@ -8,8 +8,6 @@ use crate::error::{Error, ErrorKind, Result};
 /// The pickable entities of a mesh, in position indices.
 #[derive(Debug, Default)]
 pub struct Topology {
-    /// Position indices of the vertex entities, sorted, no two at the same position.
-    pub(crate) vertices: Vec<u32>,
     /// Polyline `e` is `edge_points[edge_offsets[e] .. edge_offsets[e + 1]]`.
     pub(crate) edge_offsets: Vec<u32>,
     /// Position indices along all polylines.
@@ -25,14 +23,32 @@ pub struct Topology {
     pub(crate) features_on_faces: bool,
 }
 
-/// What the derivation finds per triangle (input order) that only the tree build needs: the
-/// face trees keep each live triangle's face id in their leaf slots, so the mesh does not
-/// hold these (5 bytes per triangle).
-pub(crate) struct TriangleFacts {
-    /// Face id of each triangle.
+/// A segment of an edge polyline, resolved from an edge-tree slot (see
+/// [`Topology::segment_at`]): the trees store only where the segment starts in the topology's
+/// polyline points.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SegmentRef {
+    /// Position indices of the two ends.
+    pub a: u32,
+    pub b: u32,
+    /// Edge (polyline) id.
+    pub edge: u32,
+    /// Index of the segment within its polyline.
+    pub segment: u32,
+}
+
+/// What the derivation finds that only the tree build needs: the trees' leaf arrays keep
+/// what queries need of it (each live triangle's face id beside the triangle, each vertex
+/// entity's position index), so the mesh does not hold these (5 bytes per triangle and 4 per
+/// vertex entity).
+pub(crate) struct TreeInputs {
+    /// Face id of each triangle (input order).
     pub(crate) faces: Vec<u32>,
-    /// Whether each triangle has zero area (never reported as a face hit, so in no tree).
+    /// Whether each triangle (input order) has zero area (never reported as a face hit, so in
+    /// no tree).
     pub(crate) degenerate: Vec<bool>,
+    /// Position indices of the vertex entities, sorted, no two at the same position.
+    pub(crate) vertices: Vec<u32>,
 }
 
 /// `u32::MAX` marks "no neighbour" in adjacency arrays.
@@ -45,7 +61,7 @@ impl Topology {
         desc: &MeshDesc<'_>,
         positions: &[Vec3],
         triangles: &[[u32; 3]],
-    ) -> Result<(Self, TriangleFacts)> {
+    ) -> Result<(Self, TreeInputs)> {
         let weld = weld_identical_positions(positions);
         let (degenerate, normals) = degeneracy_and_normals(positions, &weld, triangles);
 
@@ -123,23 +139,23 @@ impl Topology {
         };
 
         let topology = Topology {
-            vertices,
             edge_offsets,
             edge_points,
             face_count,
             auto_closed,
             features_on_faces: desc.edges.is_none() && desc.vertices.is_none() && !isolated,
         };
-        let facts = TriangleFacts {
+        let inputs = TreeInputs {
             faces: triangle_faces,
             degenerate,
+            vertices,
         };
-        Ok((topology, facts))
+        Ok((topology, inputs))
     }
 
     /// Bytes held.
     pub(crate) fn memory_bytes(&self) -> usize {
-        (self.vertices.capacity() + self.edge_offsets.capacity() + self.edge_points.capacity()) * 4
+        (self.edge_offsets.capacity() + self.edge_points.capacity()) * 4
     }
 
     /// Number of polylines.
@@ -150,6 +166,34 @@ impl Topology {
     /// Points of polyline `e`.
     pub(crate) fn edge(&self, e: usize) -> &[u32] {
         &self.edge_points[self.edge_offsets[e] as usize..self.edge_offsets[e + 1] as usize]
+    }
+
+    /// Every segment of every polyline, as the index of its first end in `edge_points` (the
+    /// form the edge tree stores), polyline by polyline.
+    pub(crate) fn segments(&self) -> impl Iterator<Item = u32> + '_ {
+        self.edge_offsets.windows(2).flat_map(|w| w[0]..w[1] - 1)
+    }
+
+    /// Position indices of the ends of the segment whose first end is `edge_points[k]`.
+    #[inline(always)]
+    pub(crate) fn segment_ends(&self, k: u32) -> (u32, u32) {
+        let k = k as usize;
+        (self.edge_points[k], self.edge_points[k + 1])
+    }
+
+    /// The segment whose first end is `edge_points[k]` (`k` not the last point of its
+    /// polyline): its ends, its polyline (by binary search over the offsets) and its index
+    /// in that polyline.
+    pub(crate) fn segment_at(&self, k: u32) -> SegmentRef {
+        let (a, b) = self.segment_ends(k);
+        // The polyline whose points start at or before `k`: the last offset not above it.
+        let edge = self.edge_offsets.partition_point(|&o| o <= k) - 1;
+        SegmentRef {
+            a,
+            b,
+            edge: edge as u32,
+            segment: k - self.edge_offsets[edge],
+        }
     }
 }
 
@@ -607,7 +651,46 @@ fn chain_polylines(
 mod tests {
     use glam::Vec3;
 
-    use super::{sort_by_far_end, weld_identical_positions};
+    use super::{Topology, sort_by_far_end, weld_identical_positions};
+
+    /// Each segment index resolves to the ends, polyline and index in it that walking the
+    /// polylines gives, for polylines of 2 to 6 points, first, middle and last among them.
+    #[test]
+    fn segment_indices_resolve_to_their_polyline_and_place_in_it() {
+        let lengths = [2u32, 5, 2, 3, 6, 2];
+        let mut edge_offsets = vec![0u32];
+        for &n in &lengths {
+            edge_offsets.push(edge_offsets.last().unwrap() + n);
+        }
+        let points = *edge_offsets.last().unwrap();
+        let topology = Topology {
+            edge_offsets,
+            // Distinct position indices, so a wrong end shows.
+            edge_points: (0..points).map(|i| 1000 + 7 * i).collect(),
+            face_count: 0,
+            auto_closed: false,
+            features_on_faces: false,
+        };
+        let mut want = Vec::new();
+        for e in 0..topology.edge_count() {
+            for (k, w) in topology.edge(e).windows(2).enumerate() {
+                want.push((w[0], w[1], e as u32, k as u32));
+            }
+        }
+        let got: Vec<_> = topology
+            .segments()
+            .map(|k| {
+                let s = topology.segment_at(k);
+                assert_eq!(topology.segment_ends(k), (s.a, s.b));
+                (s.a, s.b, s.edge, s.segment)
+            })
+            .collect();
+        assert_eq!(got, want);
+        assert_eq!(
+            got.len(),
+            lengths.iter().map(|&n| n as usize - 1).sum::<usize>()
+        );
+    }
 
     /// Against the definition: the smallest index with bit-identical coordinates, +0.0 and
     /// -0.0 alike, over positions drawn from a handful of values so that most repeat.

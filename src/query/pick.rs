@@ -534,8 +534,12 @@ impl ObjectFrame<'_> {
                 (q, q)
             }
             EntityKind::Edge => {
-                let s = trees.edge_segments[i];
-                let (a, b) = (self.vertex(s.a), self.vertex(s.b));
+                let (a, b) = self
+                    .instance
+                    .mesh
+                    .topology
+                    .segment_ends(trees.edge_segments[i]);
+                let (a, b) = (self.vertex(a), self.vertex(b));
                 (a.min(b), a.max(b))
             }
             _ => {
@@ -603,13 +607,16 @@ impl ObjectFrame<'_> {
         key: f64,
         in_region: bool,
     ) -> Option<Hit> {
-        let s = self.instance.mesh.trees.edge_segments[i];
-        let (a, b) = (self.vertex(s.a), self.vertex(s.b));
+        let mesh = &self.instance.mesh;
+        let k = mesh.trees.edge_segments[i];
+        let (a, b) = mesh.topology.segment_ends(k);
+        let (a, b) = (self.vertex(a), self.vertex(b));
         let (q, t) = geom::closest_point_on_segment(DVec3::ZERO, a, b);
         let distance = distance_within(q, key)?;
         if in_region && !frame.meets_segment(a, b, distance) {
             return None;
         }
+        let s = mesh.topology.segment_at(k);
         Some(hit_at(
             self.instance,
             EntityKind::Edge,

@@ -381,9 +381,10 @@ pub(crate) fn object_near_ray(
             bound,
             |first, count, _| {
                 for i in first..first + count {
-                    let s = trees.edge_segments[i];
-                    let a = to_frame.transform_point3(mesh.positions[s.a as usize].as_dvec3());
-                    let b = to_frame.transform_point3(mesh.positions[s.b as usize].as_dvec3());
+                    let k = trees.edge_segments[i];
+                    let (a, b) = mesh.topology.segment_ends(k);
+                    let a = to_frame.transform_point3(mesh.positions[a as usize].as_dvec3());
+                    let b = to_frame.transform_point3(mesh.positions[b as usize].as_dvec3());
                     let (sp, t) = geom::closest_segment_ray(a, b, DVec3::ZERO, dir);
                     if t > t_max {
                         continue;
@@ -391,6 +392,7 @@ pub(crate) fn object_near_ray(
                     let on_segment = a + (b - a) * sp;
                     let distance = (on_segment - dir * t).length();
                     if distance <= h {
+                        let s = mesh.topology.segment_at(k);
                         offer(
                             best,
                             skeleton(

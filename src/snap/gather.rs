@@ -11,9 +11,10 @@ use super::candidates::Setup;
 use super::context::SnapContext;
 use super::features::MeshFeatures;
 use super::view::View;
-use crate::bvh::{SegmentRef, TraversalCounters, boxes_overlap, line_meets_box, traverse};
+use crate::bvh::{TraversalCounters, boxes_overlap, line_meets_box, traverse};
 use crate::error::Result;
 use crate::geom;
+use crate::mesh::SegmentRef;
 use crate::query::{EntityFilter, ObjectFrame, PickRequest, QueryFrame, Ray, RegionShape};
 use crate::scene::{ObjectId, ObjectInstance, Snapshot};
 
@@ -409,7 +410,7 @@ fn gather_object(
     let r = setup.gather_radius;
     walk_mesh(object, setup, r, counters, |reached| match reached {
         Reached::Vertex(i) => gather_vertex(object, obj, trees.vertex_points[i], r, out),
-        Reached::Segment(i) => gather_segment(object, obj, &trees.edge_segments[i], r, out),
+        Reached::Segment(i) => gather_segment(object, obj, trees.edge_segments[i], r, out),
         Reached::Face(i) => gather_triangle(object, obj, i, r, out),
     });
     if setup.need_features {
@@ -471,50 +472,79 @@ pub(super) fn gather_vertex(
     }
 }
 
-/// Edge segment `s`, if it comes within `r` of the cursor (with its nearest point).
+/// The ends of edge segment `k` (the index of its first end in the topology's polyline
+/// points, as the edge tree stores it) in the object's query frame.
+fn segment_ends(object: &ObjectFrame<'_>, k: u32) -> (DVec3, DVec3) {
+    let (a, b) = object.instance.mesh.topology.segment_ends(k);
+    (object.vertex(a), object.vertex(b))
+}
+
+/// Edge segment `k`, with its polyline and index in it, as a gathered segment.
+fn gathered_segment(object: &ObjectFrame<'_>, obj: u32, k: u32, a: DVec3, b: DVec3) -> GSegment {
+    GSegment::of(obj, &object.instance.mesh.topology.segment_at(k), a, b)
+}
+
+/// Edge segment `k` (see [`segment_ends`]), if it comes within `r` of the cursor (with its
+/// nearest point).
 pub(super) fn gather_segment(
     object: &ObjectFrame<'_>,
     obj: u32,
-    s: &SegmentRef,
+    k: u32,
     r: f64,
     out: &mut Gathered,
 ) {
-    let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+    let (a, b) = segment_ends(object, k);
     if let Some(near) = exact::segment(a, b, r) {
-        out.segments.push(GSegment::of(obj, s, a, b).near(near));
+        out.segments
+            .push(gathered_segment(object, obj, k, a, b).near(near));
     }
 }
 
-/// Edge segment `s`, if its screen projection comes within the view radius of the cursor's
+/// Edge segment `k`, if its screen projection comes within the view radius of the cursor's
 /// pixel (apparent intersections in the camera view).
 fn gather_view_segment(
     object: &ObjectFrame<'_>,
     obj: u32,
-    s: &SegmentRef,
+    k: u32,
     view: &View,
     position: DVec3,
     out: &mut Gathered,
 ) {
-    let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+    let (a, b) = segment_ends(object, k);
     if exact::segment_in_view(view, position, a, b) {
-        out.view_segments.push(GSegment::of(obj, s, a, b));
+        out.view_segments
+            .push(gathered_segment(object, obj, k, a, b));
     }
 }
 
-/// Edge segment `s`, if its projection onto the plane of normal `n` comes within `r` of the
+/// Edge segment `k`, if its projection onto the plane of normal `n` comes within `r` of the
 /// cursor's (the segments near the working plane's normal line).
 pub(super) fn gather_line_segment(
     object: &ObjectFrame<'_>,
     obj: u32,
-    s: &SegmentRef,
+    k: u32,
     n: DVec3,
     r: f64,
     out: &mut Gathered,
 ) {
-    let (a, b) = (object.vertex(s.a), object.vertex(s.b));
+    let (a, b) = segment_ends(object, k);
     if exact::segment_near_normal_line(a, b, n, r) {
-        out.line_segments.push(GSegment::of(obj, s, a, b));
+        out.line_segments
+            .push(gathered_segment(object, obj, k, a, b));
     }
+}
+
+/// Whether edge segment `k` comes near the line through the cursor along `n` (see
+/// [`gather_line_segment`]).
+pub(super) fn segment_near_line(object: &ObjectFrame<'_>, k: u32, n: DVec3, r: f64) -> bool {
+    let (a, b) = segment_ends(object, k);
+    exact::segment_near_normal_line(a, b, n, r)
+}
+
+/// Whether edge segment `k` comes within `r` of the cursor.
+pub(super) fn segment_within(object: &ObjectFrame<'_>, k: u32, r: f64) -> bool {
+    let (a, b) = segment_ends(object, k);
+    exact::segment(a, b, r).is_some()
 }
 
 /// The features in the leaves of the feature tree a region walk reaches.
@@ -589,8 +619,8 @@ fn gather_line(
         return;
     };
     let r = setup.radius;
-    walk_line(instance, object, n, r, counters, |s| {
-        gather_line_segment(object, obj, s, n, r, out);
+    walk_line(instance, object, n, r, counters, |k| {
+        gather_line_segment(object, obj, k, n, r, out);
     });
 }
 
@@ -602,7 +632,7 @@ pub(super) fn walk_line(
     n: DVec3,
     r: f64,
     counters: &mut TraversalCounters,
-    mut found: impl FnMut(&SegmentRef),
+    mut found: impl FnMut(u32),
 ) {
     let trees = &instance.mesh.trees;
     let origin = object.local_position;
@@ -618,8 +648,8 @@ pub(super) fn walk_line(
     };
     let mut key = f64::INFINITY;
     let leaf = |first: usize, count: usize, _: &mut f64| {
-        for s in &trees.edge_segments[first..first + count] {
-            found(s);
+        for &k in &trees.edge_segments[first..first + count] {
+            found(k);
         }
     };
     // A line along a local axis (the usual case: an axis-aligned working plane and an
@@ -661,8 +691,8 @@ fn gather_view(
         counters,
         bound,
         |first, count, _| {
-            for s in &trees.edge_segments[first..first + count] {
-                gather_view_segment(object, obj, s, view, setup.position, out);
+            for &k in &trees.edge_segments[first..first + count] {
+                gather_view_segment(object, obj, k, view, setup.position, out);
             }
         },
     );
@@ -723,16 +753,6 @@ fn gather_special(
     }
 }
 
-/// Segment `k` (ends `w`) of polyline `e`.
-fn segment_ref(e: usize, k: usize, w: &[u32]) -> SegmentRef {
-    SegmentRef {
-        a: w[0],
-        b: w[1],
-        edge: e as u32,
-        segment: k as u32,
-    }
-}
-
 /// Brute-force gathering: every primitive of every visible object through the exact tests.
 pub(crate) fn gather_brute_force(
     snapshot: &Snapshot,
@@ -766,15 +786,13 @@ pub(crate) fn gather_brute_force(
         let topology = &mesh.topology;
         if setup.need_region {
             if setup.need_vertices {
-                for &v in &topology.vertices {
+                for &v in &mesh.trees.vertex_points {
                     gather_vertex(&object, obj, v, r, out);
                 }
             }
             if setup.need_segments {
-                for e in 0..topology.edge_count() {
-                    for (k, w) in topology.edge(e).windows(2).enumerate() {
-                        gather_segment(&object, obj, &segment_ref(e, k, w), r, out);
-                    }
+                for k in topology.segments() {
+                    gather_segment(&object, obj, k, r, out);
                 }
             }
             if setup.need_faces {
@@ -792,19 +810,13 @@ pub(crate) fn gather_brute_force(
             }
         }
         if let Some(view) = &setup.view {
-            for e in 0..topology.edge_count() {
-                for (k, w) in topology.edge(e).windows(2).enumerate() {
-                    let s = segment_ref(e, k, w);
-                    gather_view_segment(&object, obj, &s, view, setup.position, out);
-                }
+            for k in topology.segments() {
+                gather_view_segment(&object, obj, k, view, setup.position, out);
             }
         }
         if let Some(n) = setup.line_normal() {
-            for e in 0..topology.edge_count() {
-                for (k, w) in topology.edge(e).windows(2).enumerate() {
-                    let s = segment_ref(e, k, w);
-                    gather_line_segment(&object, obj, &s, n, setup.radius, out);
-                }
+            for k in topology.segments() {
+                gather_line_segment(&object, obj, k, n, setup.radius, out);
             }
         }
         obj += 1;

@@ -24,10 +24,11 @@ use super::context::SnapContext;
 use super::features::MeshFeatures;
 use super::gather::{
     Gathered, Reached, ball_objects, exact, gather_corners, gather_line_segment, gather_segment,
-    gather_vertex, objects_meeting, prune, region_request, walk_mesh,
+    gather_vertex, objects_meeting, prune, region_request, segment_near_line, segment_within,
+    walk_mesh,
 };
 use super::zone::{Kinds, ZoneKey};
-use crate::bvh::{SegmentRef, TraversalCounters, line_meets_box};
+use crate::bvh::{TraversalCounters, line_meets_box};
 use crate::query::{ObjectFrame, PickRequest, QueryFrame};
 use crate::scene::{ObjectInstance, Snapshot};
 
@@ -54,7 +55,7 @@ pub(crate) struct KeptGather {
 #[derive(Debug, Default)]
 struct Spare {
     objects: Vec<KeptObject>,
-    segments: Vec<Vec<SegmentRef>>,
+    segments: Vec<Vec<u32>>,
     slots: Vec<u32>,
     walk: Vec<u32>,
 }
@@ -92,7 +93,7 @@ impl Spare {
         }
     }
 
-    fn keep_line(&mut self, line: Option<KeptLine>) -> Vec<(u32, Vec<SegmentRef>)> {
+    fn keep_line(&mut self, line: Option<KeptLine>) -> Vec<(u32, Vec<u32>)> {
         match line {
             Some(mut l) => {
                 self.segments.extend(l.objects.drain(..).map(|(_, mut v)| {
@@ -124,7 +125,7 @@ pub(super) struct KeptObject {
     /// The features the feature leaves index (when features or segments are needed).
     features: Option<Arc<MeshFeatures>>,
     vertices: Vec<u32>,
-    segments: Vec<SegmentRef>,
+    segments: Vec<u32>,
     triangles: Vec<KeptTriangle>,
     /// Feature-tree leaves whose box comes within the reach; `None` when the tree's boxes are
     /// not nested (then a leaf's own test does not decide whether a walk reaches it).
@@ -157,7 +158,7 @@ struct KeptLine {
     reach: f64,
     key: ZoneKey,
     /// By slot.
-    objects: Vec<(u32, Vec<SegmentRef>)>,
+    objects: Vec<(u32, Vec<u32>)>,
 }
 
 /// The skin for a gather radius `r` after recent steps of `step`, if a list pays.
@@ -303,7 +304,7 @@ impl KeptGather {
     }
 
     /// The kept line segments of an object.
-    pub(super) fn line_object(&self, slot: u32) -> Option<&[SegmentRef]> {
+    pub(super) fn line_object(&self, slot: u32) -> Option<&[u32]> {
         let line = self.line.as_ref()?;
         let i = line.objects.binary_search_by_key(&slot, |o| o.0).ok()?;
         Some(&line.objects[i].1)
@@ -358,9 +359,9 @@ fn build_ball(
                 }
             }
             Reached::Segment(i) => {
-                let s = trees.edge_segments[i];
-                if exact::segment(object.vertex(s.a), object.vertex(s.b), r).is_some() {
-                    kept.segments.push(s);
+                let k = trees.edge_segments[i];
+                if segment_within(&object, k, r) {
+                    kept.segments.push(k);
                 }
             }
             Reached::Face(i) => {
@@ -384,7 +385,8 @@ fn build_ball(
         });
         // In canonical order, so a snap's gathered lists come out sorted.
         kept.vertices.sort_unstable();
-        kept.segments.sort_unstable_by_key(|s| (s.edge, s.segment));
+        // Segment indices grow with the polyline and the index in it.
+        kept.segments.sort_unstable();
         kept.triangles.sort_unstable_by_key(|t| t.triangle);
         if setup.need_features {
             let features = features.as_ref().expect("features are needed");
@@ -464,7 +466,7 @@ fn build_line(
     n: DVec3,
     centre: DVec3,
     reach: f64,
-    mut objects: Vec<(u32, Vec<SegmentRef>)>,
+    mut objects: Vec<(u32, Vec<u32>)>,
     spare: &mut Spare,
 ) -> KeptLine {
     let (o, inv) = (centre, n.recip());
@@ -480,9 +482,9 @@ fn build_line(
         let r = reach + margin(instance, centre, reach);
         let object = object_frame(instance, setup, centre, r);
         let mut kept = spare.segments.pop().unwrap_or_default();
-        super::gather::walk_line(instance, &object, n, r, counters, |s| {
-            if exact::segment_near_normal_line(object.vertex(s.a), object.vertex(s.b), n, r) {
-                kept.push(*s);
+        super::gather::walk_line(instance, &object, n, r, counters, |k| {
+            if segment_near_line(&object, k, n, r) {
+                kept.push(k);
             }
         });
         objects.push((slot, kept));
@@ -516,8 +518,8 @@ pub(super) fn gather_object(
     }
     if setup.need_segments {
         counters.exact_tests += kept.segments.len() as u64;
-        for s in &kept.segments {
-            gather_segment(object, obj, s, r, out);
+        for &k in &kept.segments {
+            gather_segment(object, obj, k, r, out);
         }
     }
     if setup.need_faces {
@@ -559,12 +561,12 @@ pub(super) fn gather_line(
     obj: u32,
     n: DVec3,
     r: f64,
-    kept: &[SegmentRef],
+    kept: &[u32],
     counters: &mut TraversalCounters,
     out: &mut Gathered,
 ) {
     counters.exact_tests += kept.len() as u64;
-    for s in kept {
-        gather_line_segment(object, obj, s, n, r, out);
+    for &k in kept {
+        gather_line_segment(object, obj, k, n, r, out);
     }
 }

@@ -168,17 +168,21 @@ impl ObjectTests<'_> {
         }
     }
 
-    fn segment(&self, edge: u32, segment: u32, ia: u32, ib: u32, out: &mut Vec<Foot>) {
+    /// Edge segment `k` (the index of its first end in the topology's polyline points).
+    fn segment(&self, k: u32, out: &mut Vec<Foot>) {
+        let topology = &self.instance.mesh.topology;
+        let (ia, ib) = topology.segment_ends(k);
         let p = |i: u32| self.point(self.instance.mesh.positions[i as usize].as_dvec3());
         let (t, d) = self.sight.measure_segment(p(ia), p(ib));
         if self.sight.gathers(t, d) {
+            let s = topology.segment_at(k);
             out.push(Foot {
                 t,
                 d,
                 kind: 1,
                 slot: self.slot,
-                id: edge,
-                aux: segment,
+                id: s.edge,
+                aux: s.segment,
             });
         }
     }
@@ -385,8 +389,7 @@ fn feet_accelerated(
             if want.segments {
                 traverse(&trees.edges, &mut key, counters, bound, |first, n, _| {
                     for i in first..first + n {
-                        let s = trees.edge_segments[i];
-                        tests.segment(s.edge, s.segment, s.a, s.b, out);
+                        tests.segment(trees.edge_segments[i], out);
                     }
                 });
             }
@@ -429,15 +432,13 @@ fn feet_brute_force(
         };
         let topology = &instance.mesh.topology;
         if want.vertices {
-            for &v in &topology.vertices {
+            for &v in &instance.mesh.trees.vertex_points {
                 tests.vertex(v, out);
             }
         }
         if want.segments {
-            for e in 0..topology.edge_count() {
-                for (k, w) in topology.edge(e).windows(2).enumerate() {
-                    tests.segment(e as u32, k as u32, w[0], w[1], out);
-                }
+            for k in topology.segments() {
+                tests.segment(k, out);
             }
         }
         if want.features {
