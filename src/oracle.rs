@@ -102,7 +102,7 @@ pub fn pick_all(snapshot: &Snapshot, request: &PickRequest, position: DVec3) -> 
             }
         }
         if request.filter.contains(EntityKind::Face) {
-            for (i, &c) in trees.face_corners.iter().enumerate() {
+            for (i, c) in trees.face_corners.iter().enumerate() {
                 let (a, b, cc) = (
                     object.vertex(c[0]),
                     object.vertex(c[1]),
@@ -147,7 +147,7 @@ pub fn pick_all(snapshot: &Snapshot, request: &PickRequest, position: DVec3) -> 
             }
             let trees = &instance.mesh.trees;
             let mut best: Option<(f64, u32, usize, DVec3)> = None;
-            for (i, &c) in trees.face_corners.iter().enumerate() {
+            for (i, c) in trees.face_corners.iter().enumerate() {
                 let (a, b, cc) = (
                     object.vertex(c[0]),
                     object.vertex(c[1]),
@@ -268,7 +268,7 @@ fn triangle_hit(
     let triangle = instance.mesh.trees.face_triangles[slot];
     let face = instance.mesh.trees.face_elements[slot];
     let mut hit = base_hit(instance, kind, face, triangle, distance, -1.0, point);
-    hit.normal = face_normal(instance, instance.mesh.trees.face_corners[slot]);
+    hit.normal = face_normal(instance, instance.mesh.trees.face_corners.get(slot));
     hit
 }
 

@@ -282,3 +282,94 @@ fn nearly_axis_parallel_rays_meet_what_the_oracle_meets() {
         }
     }
 }
+
+/// Meshes of up to 65 536 positions keep their corner indices in 16 bits, larger ones in 32:
+/// on either side of that limit, triangles whose corners lie at the highest indices are
+/// found where the input puts them (a corner read at the wrong index lands among the far-away
+/// filler positions), by picks, ray picks and raycasts alike, as the oracle finds them.
+#[test]
+fn triangles_at_the_highest_indices_are_found_on_both_sides_of_16_bit_indices() {
+    for total in [65_536usize, 65_537, 70_000] {
+        let mut rng = Rng::new(total as u64);
+        let corners = 30;
+        let mut data = MeshData::default();
+        // Filler positions far from the triangles, referenced by one triangle at the start.
+        for i in 0..total - corners {
+            let (x, y) = ((i % 400) as f32, (i / 400) as f32);
+            data.positions.extend([100.0 + x, 100.0 + y, 50.0]);
+        }
+        data.triangles.extend([0, 1, 401]);
+        let first = (total - corners) as u32;
+        for _ in 0..corners {
+            data.positions
+                .extend([rng.grid(3), rng.grid(3), rng.grid(3)].map(|v| v as f32));
+        }
+        for _ in 0..40 {
+            data.triangles
+                .extend([(); 3].map(|_| first + rng.below(corners) as u32));
+        }
+        // No vertex entities: the filler would make tens of thousands of them.
+        data.vertices = Some(Vec::new());
+        let mut scene = Scene::new();
+        let mesh = scene.add_mesh(&data.desc()).expect("valid mesh");
+        scene
+            .add_object(mesh, DAffine3::IDENTITY, 1)
+            .expect("identity");
+        let snapshot = scene.commit();
+        let mut scratch = query::QueryScratch::default();
+        let mut faces = 0;
+        for q in 0..200 {
+            let p = rng.vec(-4.0, 4.0);
+            let request = pickcube::PickRequest {
+                pick_distance: 0.5 + rng.unit(),
+                ..random_request(&mut rng)
+            };
+            let context = format!("{total} positions, query {q} at {p}, {request:?}");
+            let got = query::pick(&snapshot, &request, p, &mut scratch).expect("valid pick");
+            let want = oracle::pick(&snapshot, &request, p).expect("valid pick");
+            assert_same_hit(got.as_ref(), want.as_ref(), &context);
+            let ray = Ray::new(
+                p + DVec3::new(0.0, 0.0, 10.0),
+                rng.vec(-0.3, 0.3) - DVec3::Z,
+            );
+            let got_ray = query::pick_ray(&snapshot, &request, &ray, &mut scratch).expect("ray");
+            let want_ray = oracle::pick_ray(&snapshot, &request, &ray).expect("ray");
+            assert_same_hit(
+                got_ray.as_ref(),
+                want_ray.as_ref(),
+                &format!("{context}, ray"),
+            );
+            let cast = query::raycast(&snapshot, &ray, u32::MAX, &mut scratch).expect("ray");
+            assert_eq!(
+                cast,
+                oracle::raycast(&snapshot, &ray, u32::MAX).expect("ray")
+            );
+            for hit in [got, got_ray, cast].into_iter().flatten() {
+                if hit.kind != EntityKind::Face || hit.triangle == 0 {
+                    continue;
+                }
+                // On the input triangle: within its box, up to rounding.
+                let t = hit.triangle as usize;
+                let corner = |k: usize| {
+                    let i = data.triangles[3 * t + k] as usize;
+                    DVec3::new(
+                        data.positions[3 * i] as f64,
+                        data.positions[3 * i + 1] as f64,
+                        data.positions[3 * i + 2] as f64,
+                    )
+                };
+                let (lo, hi) = (
+                    corner(0).min(corner(1)).min(corner(2)),
+                    corner(0).max(corner(1)).max(corner(2)),
+                );
+                assert!(
+                    hit.point.cmpge(lo - 1e-6).all() && hit.point.cmple(hi + 1e-6).all(),
+                    "{context}: face hit at {} off triangle {t} ({lo}..{hi})",
+                    hit.point
+                );
+                faces += 1;
+            }
+        }
+        assert!(faces > 20, "{total} positions: only {faces} face hits");
+    }
+}

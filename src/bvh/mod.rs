@@ -44,6 +44,64 @@ impl LocalAabb {
     }
 }
 
+/// Corner position indices of each face-tree leaf slot's triangle: 16-bit when the mesh has
+/// at most 65 536 positions (most engine and CAD meshes, 6 of about 40 bytes per triangle
+/// saved), else 32-bit. Read through [`FaceCorners::get`], whose branch on the width is the
+/// same for every triangle of a mesh.
+#[derive(Debug)]
+pub(crate) enum FaceCorners {
+    Narrow(Vec<[u16; 3]>),
+    Wide(Vec<[u32; 3]>),
+}
+
+impl Default for FaceCorners {
+    fn default() -> Self {
+        FaceCorners::Narrow(Vec::new())
+    }
+}
+
+impl FaceCorners {
+    /// The corners of `triangles`' triangles in the order given, in the narrowest form that
+    /// holds every index below `position_count`.
+    fn new(triangles: impl ExactSizeIterator<Item = [u32; 3]>, position_count: usize) -> Self {
+        if position_count <= usize::from(u16::MAX) + 1 {
+            // Every index is below the position count, so each fits.
+            FaceCorners::Narrow(triangles.map(|c| c.map(|k| k as u16)).collect())
+        } else {
+            FaceCorners::Wide(triangles.collect())
+        }
+    }
+
+    /// The corners of leaf slot `i`.
+    #[inline(always)]
+    pub(crate) fn get(&self, i: usize) -> [u32; 3] {
+        match self {
+            FaceCorners::Narrow(c) => c[i].map(u32::from),
+            FaceCorners::Wide(c) => c[i],
+        }
+    }
+
+    /// Number of leaf slots.
+    pub(crate) fn len(&self) -> usize {
+        match self {
+            FaceCorners::Narrow(c) => c.len(),
+            FaceCorners::Wide(c) => c.len(),
+        }
+    }
+
+    /// The corners of every leaf slot, in slot order.
+    pub(crate) fn iter(&self) -> impl Iterator<Item = [u32; 3]> + '_ {
+        (0..self.len()).map(|i| self.get(i))
+    }
+
+    fn memory_bytes(&self) -> usize {
+        match self {
+            FaceCorners::Narrow(c) => c.capacity() * 6,
+            FaceCorners::Wide(c) => c.capacity() * 12,
+        }
+    }
+}
+
 /// A tree over primitives of one kind.
 #[derive(Debug, Default)]
 pub(crate) struct Tree {
@@ -169,7 +227,7 @@ impl WideTree {
 pub(crate) struct EntityTrees {
     pub faces: WideTree,
     /// Corner position indices of each triangle, in leaf order.
-    pub face_corners: Vec<[u32; 3]>,
+    pub face_corners: FaceCorners,
     /// Input triangle index of each leaf slot.
     pub face_triangles: Vec<u32>,
     /// Face id of each leaf slot's triangle: read with the triangle index from the same slot,
@@ -250,10 +308,10 @@ impl EntityTrees {
         }));
         let (faces, order) = WideTree::build_with(&mut builder, mesh_build_params());
         let face_triangles: Vec<u32> = order.iter().map(|&k| live[k as usize]).collect();
-        let face_corners: Vec<[u32; 3]> = face_triangles
-            .iter()
-            .map(|&t| triangles[t as usize])
-            .collect();
+        let face_corners = FaceCorners::new(
+            face_triangles.iter().map(|&t| triangles[t as usize]),
+            positions.len(),
+        );
         let face_elements: Vec<u32> = face_triangles
             .iter()
             .map(|&t| inputs.faces[t as usize])
@@ -296,7 +354,7 @@ impl EntityTrees {
         self.faces.memory_bytes()
             + self.edges.memory_bytes()
             + self.vertices.memory_bytes()
-            + self.face_corners.capacity() * 12
+            + self.face_corners.memory_bytes()
             + self.face_triangles.capacity() * 4
             + self.face_elements.capacity() * 4
             + self.edge_segments.capacity() * 4

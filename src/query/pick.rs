@@ -255,7 +255,7 @@ impl<'a> ObjectFrame<'a> {
 /// Unit world normal of the triangle in leaf slot `triangle_slot` of an object's face tree.
 fn face_world_normal(instance: &ObjectInstance, triangle_slot: usize) -> DVec3 {
     let mesh = &instance.mesh;
-    let c = mesh.trees.face_corners[triangle_slot];
+    let c = mesh.trees.face_corners.get(triangle_slot);
     let p = |i: u32| mesh.positions[i as usize].as_dvec3();
     let n_local = (p(c[1]) - p(c[0])).cross(p(c[2]) - p(c[0]));
     // Normals transform by the inverse transpose, which keeps "outward" under mirrors.
@@ -543,7 +543,7 @@ impl ObjectFrame<'_> {
                 (a.min(b), a.max(b))
             }
             _ => {
-                let c = trees.face_corners[i];
+                let c = trees.face_corners.get(i);
                 let (a, b, cc) = (self.vertex(c[0]), self.vertex(c[1]), self.vertex(c[2]));
                 (a.min(b).min(cc), a.max(b).max(cc))
             }
@@ -638,7 +638,7 @@ impl ObjectFrame<'_> {
         in_region: bool,
     ) -> Option<Hit> {
         let mesh = &self.instance.mesh;
-        let c = mesh.trees.face_corners[i];
+        let c = mesh.trees.face_corners.get(i);
         let (a, b, cc) = (self.vertex(c[0]), self.vertex(c[1]), self.vertex(c[2]));
         let (q, _) = geom::closest_point_on_triangle(DVec3::ZERO, a, b, cc);
         let distance = distance_within(q, key)?;
@@ -933,7 +933,7 @@ pub(crate) fn is_inside(object: &ObjectFrame<'_>, counters: &mut TraversalCounte
             .faces
             .walk_ray(&query, &mut unbounded, counters, |first, count, _| {
                 for i in first..first + count {
-                    let c = trees.face_corners[i];
+                    let c = trees.face_corners.get(i);
                     let p = |k: u32| mesh.positions[k as usize].as_dvec3();
                     if let Some(t) = sheared.hit(p(c[0]), p(c[1]), p(c[2]), 0.0, f64::INFINITY) {
                         if t > 0.0 {
@@ -1000,7 +1000,7 @@ pub(crate) fn interior_hit(
         |lo, hi| object.distance_bound(lo, hi),
         |first, count, key| {
             for i in first..first + count {
-                let c = trees.face_corners[i];
+                let c = trees.face_corners.get(i);
                 let (a, b, cc) = (
                     object.vertex(c[0]),
                     object.vertex(c[1]),

@@ -99,7 +99,7 @@ pub(crate) fn object_surface_hit(
         .faces
         .walk_ray(&query, &mut best_t, counters, |first, count, best_t| {
             for i in first..first + count {
-                let c = trees.face_corners[i];
+                let c = trees.face_corners.get(i);
                 let p = |k: u32| mesh.positions[k as usize].as_dvec3();
                 if let Some(t) = sheared.hit(p(c[0]), p(c[1]), p(c[2]), 0.0, *best_t) {
                     let better = match best {
@@ -220,7 +220,7 @@ fn surface_hit_as_face(snapshot: &Snapshot, hit: &SurfaceHit, position: DVec3) -
     let instance = snapshot.slot(hit.slot).expect("hit slots are live");
     let trees = &instance.mesh.trees;
     let triangle = trees.face_triangles[hit.primitive as usize];
-    let c = trees.face_corners[hit.primitive as usize];
+    let c = trees.face_corners.get(hit.primitive as usize);
     let p = |i: u32| instance.mesh.positions[i as usize].as_dvec3();
     let n_local = (p(c[1]) - p(c[0])).cross(p(c[2]) - p(c[0]));
     Hit {

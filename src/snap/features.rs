@@ -547,7 +547,7 @@ fn face_centroids(mesh: &Mesh) -> Vec<FaceInfo> {
         let group = &order[i..j];
         i = j;
         let corners = |s: u32| {
-            let c = trees.face_corners[s as usize];
+            let c = trees.face_corners.get(s as usize);
             (
                 storage(mesh, c[0]),
                 storage(mesh, c[1]),

@@ -580,7 +580,7 @@ pub(super) fn gather_triangle(
     let trees = &mesh.trees;
     let triangle = trees.face_triangles[i];
     let face = trees.face_elements[i];
-    let corners = trees.face_corners[i].map(|k| object.vertex(k));
+    let corners = trees.face_corners.get(i).map(|k| object.vertex(k));
     gather_corners(obj, triangle, face, corners, r, out);
 }
 

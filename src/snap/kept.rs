@@ -365,7 +365,7 @@ fn build_ball(
                 }
             }
             Reached::Face(i) => {
-                let c = trees.face_corners[i];
+                let c = trees.face_corners.get(i);
                 if exact::triangle(
                     object.vertex(c[0]),
                     object.vertex(c[1]),
