@@ -237,7 +237,8 @@ pub(crate) struct EntityTrees {
     /// Each leaf slot's segment as the index of its first end in the topology's
     /// `edge_points` (the second end follows it): 4 bytes a segment instead of a 16-byte
     /// reference, for one more load per edge test. The polyline and the segment's index in
-    /// it are found from this index only for results (`Topology::segment_at`).
+    /// it are found from this index (`Topology::segment_at`, a binary search) only for
+    /// segments that pass their exact test: results and snap candidates.
     pub edge_segments: Vec<u32>,
     pub vertices: WideTree,
     /// Position index of each vertex entity, in leaf order.
@@ -1221,6 +1222,87 @@ impl FrozenObjectTree {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn face_corners_are_16_bit_up_to_65_536_positions_and_read_back_exactly() {
+        let corners = [[0u32, 1, 65_535], [65_535, 7, 0], [3, 65_534, 65_535]];
+        let narrow = FaceCorners::new(corners.into_iter(), 65_536);
+        assert!(matches!(narrow, FaceCorners::Narrow(_)));
+        let mut wide_corners = corners.to_vec();
+        wide_corners.push([65_536, 0, 65_535]);
+        let wide = FaceCorners::new(wide_corners.iter().copied(), 65_537);
+        assert!(matches!(wide, FaceCorners::Wide(_)));
+        assert_eq!(narrow.iter().collect::<Vec<_>>(), corners);
+        assert_eq!(wide.iter().collect::<Vec<_>>(), wide_corners);
+        assert_eq!((narrow.len(), wide.len()), (3, 4));
+        assert_eq!((narrow.memory_bytes(), wide.memory_bytes()), (18, 48));
+    }
+
+    /// The leaf arrays the queries read (and the oracle too) against the derivation's own
+    /// per-triangle and per-vertex lists: each live triangle's face beside it, every vertex
+    /// entity once.
+    #[test]
+    fn leaf_arrays_carry_the_derived_faces_and_vertex_entities() {
+        use crate::mesh::{MeshDesc, Positions};
+        // A grid of 5×5 quads with a ridge (feature edges and vertices), one degenerate
+        // triangle and face ids of its own.
+        let n = 6u32;
+        let mut positions = Vec::new();
+        for j in 0..n {
+            for i in 0..n {
+                let z = if i == 3 { 0.5 } else { 0.0 };
+                positions.extend([i as f32, j as f32, z]);
+            }
+        }
+        let mut triangles = Vec::new();
+        for j in 0..n - 1 {
+            for i in 0..n - 1 {
+                let (a, b, c, d) = (
+                    j * n + i,
+                    j * n + i + 1,
+                    (j + 1) * n + i,
+                    (j + 1) * n + i + 1,
+                );
+                triangles.extend([a, b, d, a, d, c]);
+            }
+        }
+        triangles.extend([0, 1, 1]);
+        let face_ids: Vec<u32> = (0..triangles.len() as u32 / 3)
+            .map(|t| (t * 7) % 11)
+            .collect();
+        for ids in [None, Some(face_ids.as_slice())] {
+            let mut desc = MeshDesc::new(Positions::packed_f32(&positions), &triangles);
+            if let Some(ids) = ids {
+                desc = desc.with_face_ids(ids);
+            }
+            let points: Vec<Vec3> = positions
+                .chunks_exact(3)
+                .map(|p| Vec3::new(p[0], p[1], p[2]))
+                .collect();
+            let tris: Vec<[u32; 3]> = triangles
+                .chunks_exact(3)
+                .map(|t| [t[0], t[1], t[2]])
+                .collect();
+            let (topology, inputs) = Topology::derive(&desc, &points, &tris).expect("valid");
+            let trees = EntityTrees::build(&points, &tris, &topology, &inputs);
+            let live = inputs.degenerate.iter().filter(|&&d| !d).count();
+            assert_eq!(trees.face_triangles.len(), live);
+            assert_eq!(
+                live,
+                tris.len() - 1,
+                "the one degenerate triangle is in no slot"
+            );
+            for (slot, &t) in trees.face_triangles.iter().enumerate() {
+                assert!(!inputs.degenerate[t as usize]);
+                assert_eq!(trees.face_elements[slot], inputs.faces[t as usize]);
+                assert_eq!(trees.face_corners.get(slot), tris[t as usize]);
+            }
+            let mut vertices = trees.vertex_points.clone();
+            vertices.sort_unstable();
+            assert_eq!(vertices, inputs.vertices);
+            assert!(!vertices.is_empty(), "the ridge has vertex entities");
+        }
+    }
 
     #[test]
     fn bounds_are_lower_bounds() {

@@ -350,7 +350,7 @@ impl Mesh {
 
     /// Number of edge entities (polylines).
     pub fn edge_count(&self) -> usize {
-        self.topology.edge_offsets.len().saturating_sub(1)
+        self.topology.edge_count()
     }
 
     /// Number of distinct faces.

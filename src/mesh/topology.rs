@@ -5,7 +5,9 @@ use glam::{DVec3, Vec3};
 use super::MeshDesc;
 use crate::error::{Error, ErrorKind, Result};
 
-/// The pickable entities of a mesh, in position indices.
+/// A mesh's edge entities (polylines, in position indices) and face facts. The vertex
+/// entities and the per-triangle face ids live in the trees' leaf arrays
+/// (`EntityTrees::vertex_points`, `EntityTrees::face_elements`).
 #[derive(Debug, Default)]
 pub struct Topology {
     /// Polyline `e` is `edge_points[edge_offsets[e] .. edge_offsets[e + 1]]`.
