@@ -46,6 +46,29 @@ fn query_points(
     points
 }
 
+/// A ray pick and a raycast (with the request's object mask) along `ray`, each checked
+/// against the oracle; returns both.
+fn check_rays(
+    snapshot: &pickcube::Snapshot,
+    request: &pickcube::PickRequest,
+    ray: &Ray,
+    scratch: &mut query::QueryScratch,
+    context: &str,
+) -> (Option<pickcube::Hit>, Option<pickcube::Hit>) {
+    let got = query::pick_ray(snapshot, request, ray, scratch).expect("valid ray");
+    let want = oracle::pick_ray(snapshot, request, ray).expect("valid ray");
+    assert_same_hit(got.as_ref(), want.as_ref(), &format!("{context}: ray pick"));
+    let mask = request.object_mask;
+    let cast = query::raycast(snapshot, ray, mask, scratch).expect("valid ray");
+    let want = oracle::raycast(snapshot, ray, mask).expect("valid ray");
+    assert_same_hit(
+        cast.as_ref(),
+        want.as_ref(),
+        &format!("{context}: raycast, mask {mask}"),
+    );
+    (got, cast)
+}
+
 fn check_scene(seed: u64, offset: DVec3) {
     let mut rng = Rng::new(seed);
     let mut scene = random_scene(&mut rng, offset);
@@ -97,23 +120,12 @@ fn check_scene(seed: u64, offset: DVec3) {
         if rng.chance(0.2) {
             ray.max_distance = rng.range(0.5, 8.0);
         }
-        let got = query::pick_ray(&snapshot, &request, &ray, &mut scratch).expect("valid ray");
-        let want = oracle::pick_ray(&snapshot, &request, &ray).expect("valid ray");
-        assert_same_hit(
-            got.as_ref(),
-            want.as_ref(),
+        check_rays(
+            &snapshot,
+            &request,
+            &ray,
+            &mut scratch,
             &format!("seed {seed}, ray {q} {ray:?}, {request:?}"),
-        );
-        let got =
-            query::raycast(&snapshot, &ray, request.object_mask, &mut scratch).expect("valid ray");
-        let want = oracle::raycast(&snapshot, &ray, request.object_mask).expect("valid ray");
-        assert_same_hit(
-            got.as_ref(),
-            want.as_ref(),
-            &format!(
-                "seed {seed}, raycast {q} {ray:?}, mask {}",
-                request.object_mask
-            ),
         );
     }
     // Edits between commits: move, hide and remove objects, then check again.
@@ -332,18 +344,7 @@ fn triangles_at_the_highest_indices_are_found_on_both_sides_of_16_bit_indices() 
                 p + DVec3::new(0.0, 0.0, 10.0),
                 rng.vec(-0.3, 0.3) - DVec3::Z,
             );
-            let got_ray = query::pick_ray(&snapshot, &request, &ray, &mut scratch).expect("ray");
-            let want_ray = oracle::pick_ray(&snapshot, &request, &ray).expect("ray");
-            assert_same_hit(
-                got_ray.as_ref(),
-                want_ray.as_ref(),
-                &format!("{context}, ray"),
-            );
-            let cast = query::raycast(&snapshot, &ray, u32::MAX, &mut scratch).expect("ray");
-            assert_eq!(
-                cast,
-                oracle::raycast(&snapshot, &ray, u32::MAX).expect("ray")
-            );
+            let (got_ray, cast) = check_rays(&snapshot, &request, &ray, &mut scratch, &context);
             for hit in [got, got_ray, cast].into_iter().flatten() {
                 if hit.kind != EntityKind::Face || hit.triangle == 0 {
                     continue;
