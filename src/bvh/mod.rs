@@ -63,7 +63,7 @@ impl Default for FaceCorners {
 impl FaceCorners {
     /// The corners of `triangles`' triangles in the order given, in the narrowest form that
     /// holds every index below `position_count`.
-    fn new(triangles: impl ExactSizeIterator<Item = [u32; 3]>, position_count: usize) -> Self {
+    fn new(triangles: impl Iterator<Item = [u32; 3]>, position_count: usize) -> Self {
         if position_count <= usize::from(u16::MAX) + 1 {
             // Every index is below the position count, so each fits.
             FaceCorners::Narrow(triangles.map(|c| c.map(|k| k as u16)).collect())
@@ -237,7 +237,7 @@ pub(crate) struct EntityTrees {
     /// Each leaf slot's segment as the index of its first end in the topology's
     /// `edge_points` (the second end follows it): 4 bytes a segment instead of a 16-byte
     /// reference, for one more load per edge test. The polyline and the segment's index in
-    /// it are found from this index (`Topology::segment_at`, a binary search) only for
+    /// it are found from this index (`Topology::polyline_of`, a binary search) only for
     /// segments that pass their exact test: results and snap candidates.
     pub edge_segments: Vec<u32>,
     pub vertices: WideTree,

@@ -25,7 +25,7 @@ use crate::bvh::{EntityTrees, LocalAabb};
 use crate::error::{Error, ErrorKind, Result};
 
 pub use topology::Topology;
-pub(crate) use topology::{SegmentRef, TreeInputs};
+pub(crate) use topology::TreeInputs;
 
 /// Coordinates larger than this (after subtracting the mesh centre) are rejected: beyond it
 /// `f32` local storage loses more than about a millionth of the extent.

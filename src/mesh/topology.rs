@@ -25,20 +25,6 @@ pub struct Topology {
     pub(crate) features_on_faces: bool,
 }
 
-/// A segment of an edge polyline, resolved from an edge-tree slot (see
-/// [`Topology::segment_at`]): the trees store only where the segment starts in the topology's
-/// polyline points.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct SegmentRef {
-    /// Position indices of the two ends.
-    pub a: u32,
-    pub b: u32,
-    /// Edge (polyline) id.
-    pub edge: u32,
-    /// Index of the segment within its polyline.
-    pub segment: u32,
-}
-
 /// What the derivation finds that only the tree build needs: the trees' leaf arrays keep
 /// what queries need of it (each live triangle's face id beside the triangle, each vertex
 /// entity's position index), so the mesh does not hold these (5 bytes per triangle and 4 per
@@ -183,19 +169,13 @@ impl Topology {
         (self.edge_points[k], self.edge_points[k + 1])
     }
 
-    /// The segment whose first end is `edge_points[k]` (`k` not the last point of its
-    /// polyline): its ends, its polyline (by binary search over the offsets) and its index
-    /// in that polyline.
-    pub(crate) fn segment_at(&self, k: u32) -> SegmentRef {
-        let (a, b) = self.segment_ends(k);
+    /// The polyline (edge id) of the segment whose first end is `edge_points[k]` (`k` not
+    /// the last point of its polyline), by binary search over the offsets, and the segment's
+    /// index in that polyline.
+    pub(crate) fn polyline_of(&self, k: u32) -> (u32, u32) {
         // The polyline whose points start at or before `k`: the last offset not above it.
         let edge = self.edge_offsets.partition_point(|&o| o <= k) - 1;
-        SegmentRef {
-            a,
-            b,
-            edge: edge as u32,
-            segment: k - self.edge_offsets[edge],
-        }
+        (edge as u32, k - self.edge_offsets[edge])
     }
 }
 
@@ -682,9 +662,8 @@ mod tests {
         let got: Vec<_> = topology
             .segments()
             .map(|k| {
-                let s = topology.segment_at(k);
-                assert_eq!(topology.segment_ends(k), (s.a, s.b));
-                (s.a, s.b, s.edge, s.segment)
+                let ((a, b), (edge, segment)) = (topology.segment_ends(k), topology.polyline_of(k));
+                (a, b, edge, segment)
             })
             .collect();
         assert_eq!(got, want);

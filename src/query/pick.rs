@@ -253,7 +253,7 @@ impl<'a> ObjectFrame<'a> {
 }
 
 /// Unit world normal of the triangle in leaf slot `triangle_slot` of an object's face tree.
-fn face_world_normal(instance: &ObjectInstance, triangle_slot: usize) -> DVec3 {
+pub(crate) fn face_world_normal(instance: &ObjectInstance, triangle_slot: usize) -> DVec3 {
     let mesh = &instance.mesh;
     let c = mesh.trees.face_corners.get(triangle_slot);
     let p = |i: u32| mesh.positions[i as usize].as_dvec3();
@@ -616,14 +616,14 @@ impl ObjectFrame<'_> {
         if in_region && !frame.meets_segment(a, b, distance) {
             return None;
         }
-        let s = mesh.topology.segment_at(k);
+        let (edge, segment) = mesh.topology.polyline_of(k);
         Some(hit_at(
             self.instance,
             EntityKind::Edge,
-            s.edge,
+            edge,
             NO_INDEX,
             distance,
-            s.segment as f64 + t,
+            segment as f64 + t,
             frame.to_world(q),
         ))
     }

@@ -4,7 +4,7 @@ use std::cmp::Ordering;
 
 use glam::{DAffine3, DVec3};
 
-use super::pick::{QueryScratch, pick_near_face};
+use super::pick::{QueryScratch, face_world_normal, pick_near_face};
 use super::{EntityKind, Hit, NO_INDEX, PickRequest, Priority, Ray, compare_hits};
 use crate::bvh::{RayQuery, TraversalCounters, ray_box_entry, traverse};
 use crate::error::Result;
@@ -220,9 +220,6 @@ fn surface_hit_as_face(snapshot: &Snapshot, hit: &SurfaceHit, position: DVec3) -
     let instance = snapshot.slot(hit.slot).expect("hit slots are live");
     let trees = &instance.mesh.trees;
     let triangle = trees.face_triangles[hit.primitive as usize];
-    let c = trees.face_corners.get(hit.primitive as usize);
-    let p = |i: u32| instance.mesh.positions[i as usize].as_dvec3();
-    let n_local = (p(c[1]) - p(c[0])).cross(p(c[2]) - p(c[0]));
     Hit {
         kind: EntityKind::Face,
         object: instance.id,
@@ -231,7 +228,7 @@ fn surface_hit_as_face(snapshot: &Snapshot, hit: &SurfaceHit, position: DVec3) -
         element: trees.face_elements[hit.primitive as usize],
         triangle,
         point: position,
-        normal: (instance.from_world.matrix3.transpose() * n_local).normalize_or_zero(),
+        normal: face_world_normal(instance, hit.primitive as usize),
         distance: 0.0,
         edge_parameter: -1.0,
     }
@@ -392,14 +389,14 @@ pub(crate) fn object_near_ray(
                     let on_segment = a + (b - a) * sp;
                     let distance = (on_segment - dir * t).length();
                     if distance <= h {
-                        let s = mesh.topology.segment_at(k);
+                        let (edge, segment) = mesh.topology.polyline_of(k);
                         offer(
                             best,
                             skeleton(
                                 EntityKind::Edge,
-                                s.edge,
+                                edge,
                                 distance,
-                                s.segment as f64 + sp,
+                                segment as f64 + sp,
                                 on_segment,
                             ),
                         );

@@ -14,7 +14,6 @@ use super::view::View;
 use crate::bvh::{TraversalCounters, boxes_overlap, line_meets_box, traverse};
 use crate::error::Result;
 use crate::geom;
-use crate::mesh::SegmentRef;
 use crate::query::{EntityFilter, ObjectFrame, PickRequest, QueryFrame, Ray, RegionShape};
 use crate::scene::{ObjectId, ObjectInstance, Snapshot};
 
@@ -51,13 +50,18 @@ pub(crate) struct GSegment {
 }
 
 impl GSegment {
-    pub(super) fn of(obj: u32, s: &SegmentRef, a: DVec3, b: DVec3) -> Self {
+    /// Edge segment `k` of `object` (see [`segment_ends`]), with its ends `a`, `b` in the
+    /// query frame, its polyline and its index in it.
+    fn of(object: &ObjectFrame<'_>, obj: u32, k: u32, a: DVec3, b: DVec3) -> Self {
+        let topology = &object.instance.mesh.topology;
+        let (ia, ib) = topology.segment_ends(k);
+        let (edge, segment) = topology.polyline_of(k);
         Self {
             obj,
-            edge: s.edge,
-            segment: s.segment,
-            ia: s.a,
-            ib: s.b,
+            edge,
+            segment,
+            ia,
+            ib,
             a,
             b,
             q: DVec3::ZERO,
@@ -479,11 +483,6 @@ fn segment_ends(object: &ObjectFrame<'_>, k: u32) -> (DVec3, DVec3) {
     (object.vertex(a), object.vertex(b))
 }
 
-/// Edge segment `k`, with its polyline and index in it, as a gathered segment.
-fn gathered_segment(object: &ObjectFrame<'_>, obj: u32, k: u32, a: DVec3, b: DVec3) -> GSegment {
-    GSegment::of(obj, &object.instance.mesh.topology.segment_at(k), a, b)
-}
-
 /// Edge segment `k` (see [`segment_ends`]), if it comes within `r` of the cursor (with its
 /// nearest point).
 pub(super) fn gather_segment(
@@ -496,7 +495,7 @@ pub(super) fn gather_segment(
     let (a, b) = segment_ends(object, k);
     if let Some(near) = exact::segment(a, b, r) {
         out.segments
-            .push(gathered_segment(object, obj, k, a, b).near(near));
+            .push(GSegment::of(object, obj, k, a, b).near(near));
     }
 }
 
@@ -512,8 +511,7 @@ fn gather_view_segment(
 ) {
     let (a, b) = segment_ends(object, k);
     if exact::segment_in_view(view, position, a, b) {
-        out.view_segments
-            .push(gathered_segment(object, obj, k, a, b));
+        out.view_segments.push(GSegment::of(object, obj, k, a, b));
     }
 }
 
@@ -529,8 +527,7 @@ pub(super) fn gather_line_segment(
 ) {
     let (a, b) = segment_ends(object, k);
     if exact::segment_near_normal_line(a, b, n, r) {
-        out.line_segments
-            .push(gathered_segment(object, obj, k, a, b));
+        out.line_segments.push(GSegment::of(object, obj, k, a, b));
     }
 }
 

@@ -175,14 +175,14 @@ impl ObjectTests<'_> {
         let p = |i: u32| self.point(self.instance.mesh.positions[i as usize].as_dvec3());
         let (t, d) = self.sight.measure_segment(p(ia), p(ib));
         if self.sight.gathers(t, d) {
-            let s = topology.segment_at(k);
+            let (edge, segment) = topology.polyline_of(k);
             out.push(Foot {
                 t,
                 d,
                 kind: 1,
                 slot: self.slot,
-                id: s.edge,
-                aux: s.segment,
+                id: edge,
+                aux: segment,
             });
         }
     }
