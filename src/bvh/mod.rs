@@ -767,17 +767,7 @@ impl WideTree {
     ) where
         L: FnMut(usize, usize, &mut f64),
     {
-        if self.nodes.is_empty() {
-            return;
-        }
-        let root_bound = region_bound(q, self.bounds.min, self.bounds.max);
-        self.walk_nodes(
-            root_bound,
-            best,
-            counters,
-            |node| region_bounds8(node, q),
-            leaf,
-        );
+        self.walk_region_from(q, None, best, counters, leaf);
     }
 
     /// The traversal of [`traverse`] for a ray: children ordered and pruned by their entry
@@ -873,18 +863,14 @@ impl WideTree {
     /// in `f32` (a lower bound of the key of anything inside; infinity culls the child; the
     /// bounds of empty children are ignored); children are visited nearest first and skipped
     /// once their bound exceeds `*best`.
-    ///
-    /// The children that survive are found as a bit mask from two four-lane compares against
-    /// `*best` rounded up to `f32` (so no child whose bound is at most `*best` is dropped) and
-    /// the mask of non-empty children; only those are decoded and sorted.
     #[inline(always)]
     fn walk_nodes<N, L>(
         &self,
         root_bound: f64,
         best: &mut f64,
         counters: &mut TraversalCounters,
-        mut node_bounds: N,
-        mut leaf: L,
+        node_bounds: N,
+        leaf: L,
     ) where
         N: FnMut(&CwBvhNode) -> [f32; 8],
         L: FnMut(usize, usize, &mut f64),
@@ -893,12 +879,178 @@ impl WideTree {
         if root_bound == f64::INFINITY || root_bound > *best {
             return;
         }
-        // Stack entries: (node index, or leaf start with LEAF set; leaf count; bound).
-        const LEAF: u32 = 1 << 31;
+        self.walk_stack(
+            &mut WideStack::new(),
+            Some((0, 0, root_bound)),
+            best,
+            counters,
+            node_bounds,
+            leaf,
+        );
+    }
+
+    /// [`Self::walk_region`] from the subtrees of a cut ([`Self::cut_near`]) when `cut` is
+    /// given, instead of from the root: the subtrees' boxes are tested against the region
+    /// eight at a time, as a node's children are, and those that pass are walked as the
+    /// root's children would be. It finds what the walk from the root finds wherever the cut
+    /// holds everything that can matter (the caller's condition: see [`Self::cut_near`]).
+    #[inline]
+    pub(crate) fn walk_region_from<L>(
+        &self,
+        q: &RegionQuery,
+        cut: Option<&TreeCutBoxes>,
+        best: &mut f64,
+        counters: &mut TraversalCounters,
+        leaf: L,
+    ) where
+        L: FnMut(usize, usize, &mut f64),
+    {
+        if self.nodes.is_empty() {
+            return;
+        }
         let mut stack = WideStack::new();
-        // The nearest surviving child of the last node is visited next without a round trip
-        // through the stack.
-        let mut next = Some((0, 0, root_bound));
+        let next = match cut {
+            None => {
+                counters.nodes_visited += 1;
+                let root_bound = region_bound(q, self.bounds.min, self.bounds.max);
+                if root_bound == f64::INFINITY || root_bound > *best {
+                    return;
+                }
+                Some((0, 0, root_bound))
+            }
+            Some(cut) => {
+                counters.nodes_visited += cut.len as u64;
+                let limit = Vec4::splat(f32_at_least(*best).min(f32::MAX));
+                for group in &cut.groups {
+                    let bounds = cut_bounds8(group, q);
+                    let low = Vec4::from_slice(&bounds[..4]).cmple(limit).bitmask();
+                    let high = Vec4::from_slice(&bounds[4..]).cmple(limit).bitmask();
+                    let mut survivors = (low | high << 4) & group.present;
+                    while survivors != 0 {
+                        let c = survivors.trailing_zeros() as usize;
+                        survivors &= survivors - 1;
+                        stack.push((group.id[c], group.count[c], bounds[c]));
+                    }
+                }
+                // Farthest first, so the nearest is popped first.
+                stack.sort_farthest_first();
+                None
+            }
+        };
+        self.walk_stack(
+            &mut stack,
+            next,
+            best,
+            counters,
+            |node| region_bounds8(node, q),
+            leaf,
+        );
+    }
+
+    /// The subtrees of a cut of the tree near `centre` (mesh-local): every child box whose
+    /// key (squared local distance from `centre` times `scale_sq`, rounded down) is at most
+    /// `reach_sq`, taken whole once it is a leaf or no wider than `max_extent` on any axis,
+    /// else opened; into `out` (cleared first). Every primitive whose key from `centre` is at
+    /// most `reach_sq` then lies in one of them, so a walk from them
+    /// ([`Self::walk_region_from`]) at a cursor `δ` (in world units) from `centre` finds
+    /// everything within world distance `√reach_sq − δ` of the cursor. Returns `false`, with
+    /// `out` unusable, when the cut would hold more than [`CUT_MAX`] subtrees.
+    pub(crate) fn cut_near(
+        &self,
+        centre: DVec3,
+        scale_sq: f64,
+        reach_sq: f64,
+        max_extent: f32,
+        counters: &mut TraversalCounters,
+        out: &mut TreeCutBoxes,
+    ) -> bool {
+        out.clear();
+        if self.nodes.is_empty() {
+            return true;
+        }
+        // The node test of the region walk with an unbounded region: each child's squared
+        // world distance bound from `centre` (rounded down, the boxes widened by a slack that
+        // covers the rounding of `centre` to `f32` and of the lane arithmetic).
+        let p = centre.as_vec3a();
+        let ball = RegionQuery {
+            p,
+            lo: Vec3A::NEG_INFINITY,
+            hi: Vec3A::INFINITY,
+            slack: 1e-6 * (p.abs().max_element() + self.bounds.diagonal().max_element())
+                + f32::MIN_POSITIVE,
+            scale_sq: (scale_sq as f32) * (1.0 - 1e-6),
+        };
+        let limit = Vec4::splat(f32_at_least(reach_sq * (1.0 + 1e-9)).min(f32::MAX));
+        counters.nodes_visited += 1;
+        if region_bound(&ball, self.bounds.min, self.bounds.max) > reach_sq * (1.0 + 1e-9) {
+            return true;
+        }
+        if (self.bounds.max - self.bounds.min).max_element() <= max_extent {
+            out.push(0, 0, self.bounds.min, self.bounds.max);
+            return true;
+        }
+        let mut open = [0u32; 64];
+        let mut opened = 1;
+        while opened > 0 {
+            opened -= 1;
+            let node = &self.nodes[open[opened] as usize];
+            let (children_present, present) = child_mask(node);
+            counters.nodes_visited += u64::from(present);
+            let bounds = region_bounds8(node, &ball);
+            let low = Vec4::from_slice(&bounds[..4]).cmple(limit).bitmask();
+            let high = Vec4::from_slice(&bounds[4..]).cmple(limit).bitmask();
+            let mut near = (low | high << 4) & children_present;
+            if near == 0 {
+                continue;
+            }
+            let extent = node.compute_extent();
+            let origin: Vec3A = node.p.into();
+            while near != 0 {
+                let c = near.trailing_zeros() as usize;
+                near &= near - 1;
+                let local = node.local_child_aabb(c);
+                let (lo, hi) = (local.min * extent + origin, local.max * extent + origin);
+                let (id, count) = if node.is_leaf(c) {
+                    let (start, count) = node.child_primitives(c);
+                    (start | LEAF, count)
+                } else if (hi - lo).max_element() <= max_extent {
+                    (node.child_node_index(c), 0)
+                } else {
+                    if opened == open.len() {
+                        return false;
+                    }
+                    open[opened] = node.child_node_index(c);
+                    opened += 1;
+                    continue;
+                };
+                if out.len == CUT_MAX {
+                    return false;
+                }
+                out.push(id, count, lo, hi);
+            }
+        }
+        true
+    }
+
+    /// The loop of the best-first walks, from the entries on `stack` and `next` (visited
+    /// first).
+    ///
+    /// The children that survive are found as a bit mask from two four-lane compares against
+    /// `*best` rounded up to `f32` (so no child whose bound is at most `*best` is dropped) and
+    /// the mask of non-empty children; only those are decoded and sorted.
+    #[inline(always)]
+    fn walk_stack<N, L>(
+        &self,
+        stack: &mut WideStack,
+        mut next: Option<(u32, u32, f64)>,
+        best: &mut f64,
+        counters: &mut TraversalCounters,
+        mut node_bounds: N,
+        mut leaf: L,
+    ) where
+        N: FnMut(&CwBvhNode) -> [f32; 8],
+        L: FnMut(usize, usize, &mut f64),
+    {
         let mut children: [(f32, u32, u32); 8] = [(0.0, 0, 0); 8];
         // `*best` rounded up to `f32`, at most f32::MAX so infinite bounds never pass even when
         // nothing is found yet; only a leaf changes `*best`, so it is rounded again after each.
@@ -954,6 +1106,89 @@ impl WideTree {
     }
 }
 
+/// Walk entries name a node by its index, or a leaf's first primitive slot with this bit set.
+const LEAF: u32 = 1 << 31;
+
+/// Most subtrees of a cut ([`WideTree::cut_near`]): a cut that would hold more is not kept.
+pub(crate) const CUT_MAX: usize = 48;
+// A walk from a cut pushes its subtrees on the stack's inline part and sorts them there.
+const _: () = assert!(CUT_MAX <= WIDE_STACK_INLINE);
+
+/// The subtrees of a cut ([`WideTree::cut_near`]), eight to a group in the layout of a wide
+/// node's children, so the region test runs on eight at once ([`cut_bounds8`]): each a node
+/// (by index) or a leaf (its first primitive slot with [`LEAF`] set, and its count), with its
+/// box in mesh-local `f32` as decoded from its parent.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct TreeCutBoxes {
+    groups: Vec<CutGroup>,
+    len: usize,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct CutGroup {
+    /// Per axis, the eight boxes' lower and upper planes.
+    lo: [[f32; 8]; 3],
+    hi: [[f32; 8]; 3],
+    id: [u32; 8],
+    count: [u32; 8],
+    /// Bit `c` set for each lane in use.
+    present: u32,
+}
+
+impl TreeCutBoxes {
+    fn clear(&mut self) {
+        self.groups.clear();
+        self.len = 0;
+    }
+
+    fn push(&mut self, id: u32, count: u32, lo: Vec3A, hi: Vec3A) {
+        let lane = self.len % 8;
+        if lane == 0 {
+            self.groups.push(CutGroup::default());
+        }
+        let g = self.groups.last_mut().expect("pushed above");
+        for a in 0..3 {
+            g.lo[a][lane] = lo[a];
+            g.hi[a][lane] = hi[a];
+        }
+        g.id[lane] = id;
+        g.count[lane] = count;
+        g.present |= 1 << lane;
+        self.len += 1;
+    }
+
+    /// Number of subtrees.
+    #[cfg(test)]
+    pub(crate) fn len(&self) -> usize {
+        self.len
+    }
+}
+
+/// [`region_bounds8`] for eight boxes of a cut: the squared world distance bound from the
+/// cursor to each box, `f32::INFINITY` for boxes that miss the region (unused lanes get
+/// arbitrary values: the walk masks them out). The same arithmetic as [`region_bound`], in
+/// lanes: the boxes widened by the slack, their gaps from the cursor, the scale.
+#[inline(always)]
+fn cut_bounds8(g: &CutGroup, q: &RegionQuery) -> [f32; 8] {
+    let reach = (q.hi - q.p).max(q.p - q.lo);
+    let mut out = [f32::INFINITY; 8];
+    for h in 0..2 {
+        let axis = |a: usize| {
+            let lo = Vec4::from_slice(&g.lo[a][4 * h..]) - Vec4::splat(q.slack);
+            let hi = Vec4::from_slice(&g.hi[a][4 * h..]) + Vec4::splat(q.slack);
+            let p = Vec4::splat(q.p[a]);
+            let d = (lo - p).max(Vec4::ZERO).max(p - hi);
+            (d.cmple(Vec4::splat(reach[a])), d * d)
+        };
+        let (mx, dx) = axis(0);
+        let (my, dy) = axis(1);
+        let (mz, dz) = axis(2);
+        let d2 = (dx + dy + dz) * Vec4::splat(q.scale_sq * (1.0 - 1e-5));
+        Vec4::select(mx & my & mz, d2, Vec4::INFINITY).write_to_slice(&mut out[4 * h..]);
+    }
+    out
+}
+
 /// The least `f32` at least `x` (`x` itself when it is one).
 #[inline(always)]
 fn f32_at_least(x: f64) -> f32 {
@@ -968,11 +1203,14 @@ fn f32_at_most(x: f64) -> f32 {
     if f64::from(f) > x { f.next_down() } else { f }
 }
 
+/// Entries of [`WideStack`] held inline.
+const WIDE_STACK_INLINE: usize = 64;
+
 /// The wide traversal's stack: inline for the usual depth, spilling to the heap beyond it.
 /// Bounds are the children's `f32` bounds as computed: 12-byte entries, so the inline array
 /// that every walk zeroes is three quarters of what `f64` bounds would make it.
 struct WideStack {
-    inline: [(u32, u32, f32); 64],
+    inline: [(u32, u32, f32); WIDE_STACK_INLINE],
     len: usize,
     spill: Vec<(u32, u32, f32)>,
 }
@@ -981,7 +1219,7 @@ impl WideStack {
     #[inline]
     fn new() -> Self {
         Self {
-            inline: [(0, 0, 0.0); 64],
+            inline: [(0, 0, 0.0); WIDE_STACK_INLINE],
             len: 0,
             spill: Vec::new(),
         }
@@ -994,6 +1232,20 @@ impl WideStack {
             self.len += 1;
         } else {
             self.spill.push(item);
+        }
+    }
+
+    /// Sorts the inline entries by bound, farthest first (an insertion sort: they are few).
+    fn sort_farthest_first(&mut self) {
+        let entries = &mut self.inline[..self.len];
+        for i in 1..entries.len() {
+            let e = entries[i];
+            let mut k = i;
+            while k > 0 && entries[k - 1].2 < e.2 {
+                entries[k] = entries[k - 1];
+                k -= 1;
+            }
+            entries[k] = e;
         }
     }
 
@@ -1593,6 +1845,111 @@ mod wide_tree_tests {
             }
         }
         assert!(checked > 300, "only {checked} boxes met a region");
+    }
+
+    #[test]
+    fn cuts_hold_every_box_within_their_reach_and_walks_from_them_find_what_root_walks_find() {
+        // Boxes far from the origin (f32 roundings matter), cuts of random reach and width
+        // around random centres, then regions that the cut covers (circumradius plus the
+        // cursor's distance from the centre within the reach): the nearest box meeting the
+        // region found from the cut is the one found from the root, at the same distance.
+        let mut next = unit_random(0xD1B5_4A32_D192_ED03);
+        let offset = DVec3::new(-2000.0, 700.0, 5.0);
+        let boxes: Vec<(DVec3, DVec3)> = (0..3000)
+            .map(|_| {
+                let lo = offset + DVec3::new(next(), next(), next()) * 10.0;
+                (lo, lo + DVec3::new(next(), next(), next()) * 0.05)
+            })
+            .collect();
+        let f32_boxes = boxes
+            .iter()
+            .map(|&(lo, hi)| outward_f32_box(lo, hi))
+            .collect();
+        let (tree, order) = WideTree::build(f32_boxes, mesh_build_params());
+        let mut cut = TreeCutBoxes::default();
+        let (mut cuts, mut compared) = (0, 0);
+        for _ in 0..300 {
+            let centre = offset + DVec3::new(next(), next(), next()) * 10.0;
+            let reach = 0.05 + next() * 1.5;
+            let width = [0.5, 1.0, 2.0, 4.0][(next() * 4.0) as usize % 4];
+            let mut counters = TraversalCounters::default();
+            if !tree.cut_near(
+                centre,
+                1.0,
+                reach * reach,
+                (width * reach) as f32,
+                &mut counters,
+                &mut cut,
+            ) {
+                assert_eq!(cut.len(), CUT_MAX, "a cut refused before it was full");
+                continue;
+            }
+            cuts += 1;
+            // Everything under the cut: an unbounded region, every bound zero.
+            let all = RegionQuery {
+                lo: Vec3A::NEG_INFINITY,
+                hi: Vec3A::INFINITY,
+                scale_sq: 0.0,
+                ..cube_query(centre, 1.0, 10.0)
+            };
+            let mut under = vec![false; boxes.len()];
+            let mut unbounded = f64::INFINITY;
+            tree.walk_region_from(
+                &all,
+                Some(&cut),
+                &mut unbounded,
+                &mut counters,
+                |f, n, _| {
+                    for slot in f..f + n {
+                        under[order[slot] as usize] = true;
+                    }
+                },
+            );
+            for (j, &(lo, hi)) in boxes.iter().enumerate() {
+                let d = crate::geom::distance_squared_point_aabb(centre, lo, hi).sqrt();
+                assert!(
+                    d > reach || under[j],
+                    "box {j} lies {d} from the centre, within the reach {reach}, but not in the cut"
+                );
+            }
+            for _ in 0..5 {
+                let h = next() * reach / 3f64.sqrt();
+                let room = reach - h * 3f64.sqrt();
+                let dir = DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5).normalize_or_zero();
+                let p = centre + dir * room * next() * 0.999;
+                let q = cube_query(p, h, 10.0);
+                let nearest = |cut: Option<&TreeCutBoxes>| {
+                    let mut best = f64::INFINITY;
+                    let mut found = None;
+                    let mut counters = TraversalCounters::default();
+                    tree.walk_region_from(&q, cut, &mut best, &mut counters, |f, n, key| {
+                        for slot in f..f + n {
+                            let (lo, hi) = boxes[order[slot] as usize];
+                            if !boxes_overlap(lo, hi, p - h, p + h) {
+                                continue;
+                            }
+                            let d = crate::geom::distance_squared_point_aabb(p, lo, hi);
+                            if d < *key || (d == *key && found.is_none()) {
+                                *key = d;
+                                found = Some(order[slot]);
+                            }
+                        }
+                    });
+                    (found, best)
+                };
+                let from_root = nearest(None);
+                let from_cut = nearest(Some(&cut));
+                assert_eq!(
+                    from_cut.1, from_root.1,
+                    "cursor {p}, h {h}, cut at {centre}"
+                );
+                compared += usize::from(from_root.0.is_some());
+            }
+        }
+        assert!(
+            cuts > 100 && compared > 100,
+            "{cuts} cuts, {compared} regions with a box"
+        );
     }
 
     #[test]

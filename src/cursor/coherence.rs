@@ -32,9 +32,18 @@
 //!   ones) the search goes without it, and without zone bookkeeping: the old winner is almost
 //!   never near, and the pick costs what a fresh one does.
 //!
-//! Both are exact: a listed primitive is evaluated with the same function as in a fresh
-//! search, an unlisted one provably cannot meet the region, and a warm start is a genuine
-//! candidate that the search then tries to beat. Results equal fresh picks, always. Zones that
+//! * **Tree cuts** for the searches that remain: after a tree search of a kind, the cursor
+//!   keeps a cut of that kind's tree in the winner's object (its subtrees within the answer's
+//!   distance plus [`CUT_STEPS`] recent steps, each no wider than [`CUT_WIDTH`] times that;
+//!   see [`TreeCut`]). The next searches of the kind in that object start from the cut instead
+//!   of the root while the cursor stays close enough to its centre for the cut to hold all
+//!   that can matter, so a cursor on a large mesh stops walking down through the same upper
+//!   nodes at every pick.
+//!
+//! All of these are exact: a listed primitive is evaluated with the same function as in a fresh
+//! search, an unlisted one provably cannot meet the region, a warm start is a genuine
+//! candidate that the search then tries to beat, and a cut holds every primitive that could
+//! meet the region and beat the best so far. Results equal fresh picks, always. Zones that
 //! do not pay for themselves (that expire after fewer than two picks, as on a dense surface
 //! where the winner changes every step) back off exponentially, so the cache costs little where
 //! it cannot help.
@@ -53,9 +62,9 @@ use crate::error::Result;
 use crate::geom;
 use crate::query::{
     Candidate, EntityKind, FrameCache, Hit, NearPrimitive, NearestQuery, PickRequest, QueryFrame,
-    QueryScratch, RegionShape, best_of_kinds_from, candidate_objects, check_position, compare_hits,
-    face_candidate, finish, inside_objects, interior_hit, kind_passes, nearest_primitives, offer,
-    prune_key,
+    QueryScratch, RegionShape, TreeCut, best_of_kinds_from, candidate_objects, check_position,
+    compare_hits, face_candidate, finish, inside_objects, interior_hit, kind_passes,
+    nearest_primitives, offer, prune_key,
 };
 use crate::scene::{ObjectId, Snapshot};
 
@@ -148,6 +157,9 @@ pub(crate) struct Coherence {
     step_estimate: Option<f64>,
     /// Whether this pick's position is a jump away from the last one.
     jumped: bool,
+    /// Per kind, a cut of the tree of the last winner's object near the cursor, from which
+    /// that kind's searches start while it holds (see [`TreeCut`]).
+    cuts: [TreeCut; 3],
 }
 
 /// Work done so far in a query, in child-box tests; an exact primitive computation costs
@@ -184,6 +196,12 @@ const JUMP_REGIONS: f64 = 16.0;
 /// paths 11–15 % slower, 2–6 % with this factor; haptic and hover streams, where zones save
 /// many times their cost, are unchanged).
 const ZONE_PAYBACK: f64 = 2.0;
+
+/// A kind's tree cut reaches this many recent steps beyond the distance its search needed.
+const CUT_STEPS: f64 = 16.0;
+
+/// The subtrees of a tree cut are at most this many times its reach wide.
+const CUT_WIDTH: f64 = 2.0;
 
 /// Longest back-off, in skipped measurements.
 const MAX_BACKOFF: u32 = 256;
@@ -631,6 +649,45 @@ impl Coherence {
         self.measure_zone(kind, snapshot, request, position, best, scratch)
     }
 
+    /// After a tree search of `kind` that found `found`: unless the kind's cut still holds
+    /// here for an answer as far as this one, takes a new one in the winner's object, reaching
+    /// [`CUT_STEPS`] recent steps beyond what the search needed.
+    #[allow(clippy::too_many_arguments)]
+    fn refresh_cut<'s>(
+        &mut self,
+        kind: EntityKind,
+        found: Option<Candidate>,
+        snapshot: &'s Snapshot,
+        request: &PickRequest,
+        frame: &QueryFrame,
+        frames: &mut FrameCache<'s>,
+        scratch: &mut QueryScratch,
+    ) {
+        let Some(winner) = found.filter(|c| c.hit.kind == kind) else {
+            return;
+        };
+        let object = frames.get(snapshot, winner.slot, frame);
+        let limit = circumradius(request).min(winner.hit.distance);
+        let cut = &mut self.cuts[kind_index(kind)];
+        if cut
+            .start_for(object, winner.slot, kind, frame, limit)
+            .is_some()
+        {
+            return;
+        }
+        let step = self.step_estimate.unwrap_or(request.pick_distance * 0.25);
+        let reach = limit + CUT_STEPS * step;
+        cut.take(
+            object,
+            winner.slot,
+            kind,
+            frame,
+            reach,
+            CUT_WIDTH,
+            &mut scratch.counters,
+        );
+    }
+
     /// The previous winner re-evaluated at this position, if it still meets the region.
     /// `moved` is the distance from the last pick's position: a vertex winner lay within the
     /// last region, so a step longer than the region's diameter puts it out of reach and it
@@ -810,8 +867,20 @@ impl Coherence {
                         scratch,
                         &mut frames,
                         start,
+                        &self.cuts,
                     );
                     let searched = work(scratch) - before;
+                    if !self.jumped {
+                        self.refresh_cut(
+                            kind,
+                            found,
+                            snapshot,
+                            request,
+                            &frame,
+                            &mut frames,
+                            scratch,
+                        );
+                    }
                     let best = found.map(|c| c.hit.distance);
                     if !known_surface
                         && self.learn_from_search(
@@ -875,8 +944,16 @@ impl Coherence {
                     scratch,
                     &mut frames,
                     found,
+                    &self.cuts,
                 );
                 let share = (work(scratch) - before) / m as f64;
+                // The winner's kind keeps a cut, if that kind was searched here.
+                let searched_winner =
+                    found.filter(|c| !self.jumped && open[..m].contains(&c.hit.kind));
+                if let Some(winner) = searched_winner {
+                    let kind = winner.hit.kind;
+                    self.refresh_cut(kind, found, snapshot, request, &frame, &mut frames, scratch);
+                }
                 for &kind in &open[..m] {
                     if from_known_face(kind) {
                         continue;

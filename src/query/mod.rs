@@ -7,6 +7,7 @@
 //! [`compare_hits`] is the single definition of priority and tie-breaking; the brute-force
 //! oracle in [`crate::oracle`] uses it too, so the two can only disagree on geometry.
 
+mod cut;
 mod pick;
 pub(crate) mod ray;
 
@@ -17,6 +18,7 @@ use glam::{DQuat, DVec3};
 use crate::error::{Error, Result};
 use crate::scene::{MeshId, ObjectId};
 
+pub(crate) use cut::TreeCut;
 pub(crate) use pick::{
     Candidate, FrameCache, NearPrimitive, NearestQuery, ObjectFrame, QueryFrame,
     best_of_kinds_from, candidate_objects, clearance, face_candidate, finish, inside_directions,

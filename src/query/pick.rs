@@ -4,6 +4,7 @@ use std::cmp::Ordering;
 
 use glam::{DAffine3, DMat3, DQuat, DVec3};
 
+use super::cut::{TreeCut, region_circumradius};
 use super::{
     EntityFilter, EntityKind, Hit, NO_INDEX, PickRequest, Priority, RegionShape, check_position,
     compare_hits,
@@ -416,7 +417,9 @@ impl<'s> FrameCache<'s> {
 /// The best candidate of `kinds` among the candidate objects (in `scratch.objects`), starting
 /// from a known candidate (a warm start: its distance prunes the search from the first node
 /// on). `start` must be a genuine candidate at this position: the result is the best of it and
-/// everything the search finds.
+/// everything the search finds. A kind's walks start from its cut in `cuts` where that holds
+/// (a cursor's: see [`TreeCut`]); fresh picks pass none.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn best_of_kinds_from<'s>(
     snapshot: &'s Snapshot,
     request: &PickRequest,
@@ -425,6 +428,7 @@ pub(crate) fn best_of_kinds_from<'s>(
     scratch: &mut QueryScratch,
     frames: &mut FrameCache<'s>,
     start: Option<Candidate>,
+    cuts: &[TreeCut],
 ) -> Option<Candidate> {
     let mut best: Option<Candidate> = start;
     for &(box_distance_sq, slot) in &scratch.objects {
@@ -434,12 +438,14 @@ pub(crate) fn best_of_kinds_from<'s>(
         }
         let object = frames.get(snapshot, slot, frame);
         for &kind in kinds {
+            let cut = cuts.iter().find(|c| c.serves(kind));
             search_kind(
                 object,
                 slot,
                 kind,
                 request.priority,
                 frame,
+                cut,
                 &mut best,
                 &mut scratch.counters,
             );
@@ -460,41 +466,69 @@ pub(crate) fn offer(best: &mut Option<Candidate>, priority: Priority, candidate:
     }
 }
 
-/// Nearest entity of one kind in one object that meets the region, merged into `best`.
+/// Nearest entity of one kind in one object that meets the region, merged into `best`; the
+/// walk starts from `cut` where it holds (see [`TreeCut::start_for`]).
+#[allow(clippy::too_many_arguments)]
 fn search_kind(
     object: &ObjectFrame<'_>,
     slot: u32,
     kind: EntityKind,
     priority: Priority,
     frame: &QueryFrame,
+    cut: Option<&TreeCut>,
     best: &mut Option<Candidate>,
     counters: &mut TraversalCounters,
 ) {
     // One walk per kind, each with its evaluation inlined in the leaf loop: no call and no
     // kind dispatch per primitive.
     match kind {
-        EntityKind::Vertex => {
-            search_with(object, slot, kind, priority, best, counters, |i, key| {
-                object.vertex_hit(frame, i, key, true)
-            })
-        }
-        EntityKind::Edge => search_with(object, slot, kind, priority, best, counters, |i, key| {
-            object.edge_hit(frame, i, key, true)
-        }),
-        EntityKind::Face => search_with(object, slot, kind, priority, best, counters, |i, key| {
-            object.face_hit(frame, i, key, true)
-        }),
+        EntityKind::Vertex => search_with(
+            object,
+            slot,
+            kind,
+            priority,
+            frame,
+            cut,
+            best,
+            counters,
+            |i, key| object.vertex_hit(frame, i, key, true),
+        ),
+        EntityKind::Edge => search_with(
+            object,
+            slot,
+            kind,
+            priority,
+            frame,
+            cut,
+            best,
+            counters,
+            |i, key| object.edge_hit(frame, i, key, true),
+        ),
+        EntityKind::Face => search_with(
+            object,
+            slot,
+            kind,
+            priority,
+            frame,
+            cut,
+            best,
+            counters,
+            |i, key| object.face_hit(frame, i, key, true),
+        ),
         EntityKind::Interior => {}
     }
 }
 
 /// [`search_kind`] with the kind's evaluation `evaluate(primitive slot, key)`.
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn search_with(
     object: &ObjectFrame<'_>,
     slot: u32,
     kind: EntityKind,
     priority: Priority,
+    frame: &QueryFrame,
+    cut: Option<&TreeCut>,
     best: &mut Option<Candidate>,
     counters: &mut TraversalCounters,
     evaluate: impl Fn(usize, f64) -> Option<Hit>,
@@ -506,7 +540,13 @@ fn search_with(
     // Nearest priority mixes kinds in one ranking: a later kind must still beat the best so
     // far; topology priority searches one kind at a time, so the same rule applies.
     let query = object.region_query();
-    tree.walk_region(&query, &mut best_key, counters, |first, count, key| {
+    // What can still matter lies within the region's circumradius and within the best
+    // candidate's distance (the key is at least its square).
+    let start = cut.and_then(|cut| {
+        let limit = region_circumradius(frame).min(best_key.sqrt());
+        cut.start_for(object, slot, kind, frame, limit)
+    });
+    let leaf = |first, count, key: &mut f64| {
         for i in first..first + count {
             if let Some(hit) = evaluate(i, *key) {
                 offer(
@@ -521,7 +561,8 @@ fn search_with(
                 *key = prune_key(best.expect("just offered").hit.distance);
             }
         }
-    });
+    };
+    tree.walk_region_from(&query, start, &mut best_key, counters, leaf);
 }
 
 impl ObjectFrame<'_> {
@@ -759,6 +800,7 @@ pub(crate) fn pick_near_face<'s>(
                 scratch,
                 &mut frames,
                 start,
+                &[],
             )
         })
     } else {
@@ -775,6 +817,7 @@ pub(crate) fn pick_near_face<'s>(
             scratch,
             &mut frames,
             start,
+            &[],
         )
     };
     if let Some(candidate) = found {

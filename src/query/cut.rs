@@ -1,0 +1,128 @@
+//! Tree walks that start near the cursor instead of at the root.
+//!
+//! A search of one kind in one object walks that kind's tree from its root down to the
+//! region. A cursor that moves a little goes down through the same upper nodes at every pick,
+//! and on a large mesh those are a good part of the walk. A [`TreeCut`] keeps, for one object
+//! and kind, the subtrees of a cut of the tree that come within `reach` of the position
+//! `centre` where it was taken ([`crate::bvh::WideTree::cut_near`]). At a cursor `δ` from the
+//! centre, everything within `reach − δ` of the cursor lies in those subtrees, so a search
+//! that only needs what lies within `limit` of the cursor (the region's circumradius, or the
+//! distance of the best candidate so far, whichever is less) may walk from them instead of
+//! from the root whenever `limit + δ ≤ reach`. It then finds exactly what the walk from the
+//! root finds: the subtrees hold every primitive that could meet the region and beat the best,
+//! and the same node and leaf tests run below them.
+
+use glam::DVec3;
+
+use crate::bvh::{TraversalCounters, TreeCutBoxes};
+use crate::query::{EntityKind, ObjectFrame, QueryFrame, RegionShape};
+use crate::scene::ObjectId;
+
+/// A cut of one object's tree of one kind near `centre` (see the module docs).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct TreeCut {
+    live: bool,
+    kind: Option<EntityKind>,
+    slot: u32,
+    object: Option<ObjectId>,
+    /// The object's revision when the cut was taken: a moved or replaced object drops it.
+    revision: u64,
+    centre: DVec3,
+    /// World distance from `centre` within which every primitive lies in `subtrees`.
+    reach: f64,
+    subtrees: TreeCutBoxes,
+}
+
+/// The circumradius of the region: nothing farther from the cursor meets it.
+pub(crate) fn region_circumradius(frame: &QueryFrame) -> f64 {
+    match frame.shape {
+        RegionShape::Cube => frame.h * 3f64.sqrt(),
+        RegionShape::Sphere => frame.h,
+    }
+}
+
+impl TreeCut {
+    /// Whether the cut is live and of `kind`'s tree.
+    #[inline]
+    pub(crate) fn serves(&self, kind: EntityKind) -> bool {
+        self.live && self.kind == Some(kind)
+    }
+
+    /// The subtrees to walk from for a search of `kind` in `object` (at `slot`) at `frame`
+    /// that needs only what lies within `limit` (world units) of the cursor, or `None` when
+    /// the cut is not for that object and kind or does not reach that far.
+    #[inline]
+    pub(crate) fn start_for(
+        &self,
+        object: &ObjectFrame<'_>,
+        slot: u32,
+        kind: EntityKind,
+        frame: &QueryFrame,
+        limit: f64,
+    ) -> Option<&TreeCutBoxes> {
+        let same = self.live
+            && self.slot == slot
+            && self.kind == Some(kind)
+            && self.object == Some(object.instance.id())
+            && self.revision == object.instance.revision();
+        if !same {
+            return None;
+        }
+        let position = frame.position;
+        // Far above the rounding of the distances involved, which scales with the largest
+        // coordinate.
+        let slack = 1e-9
+            * (self.reach
+                + self.centre.abs().max_element()
+                + position.abs().max_element()
+                + limit.min(f64::MAX));
+        let needed = limit * (1.0 + 1e-9) + self.centre.distance(position) + slack;
+        (needed <= self.reach).then_some(&self.subtrees)
+    }
+
+    /// Takes a cut of `object`'s tree of `kind` at the cursor of `frame`, holding everything
+    /// within `reach` (world units) of it; its subtrees are leaves or nodes no wider than
+    /// `width` times the reach (in local units). Counts its box tests in `counters`. A cut
+    /// that would need more than [`crate::bvh::CUT_MAX`] subtrees is not kept (the cut is then not live).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn take(
+        &mut self,
+        object: &ObjectFrame<'_>,
+        slot: u32,
+        kind: EntityKind,
+        frame: &QueryFrame,
+        reach: f64,
+        width: f64,
+        counters: &mut TraversalCounters,
+    ) {
+        self.live = false;
+        let Some(tree) = object.instance.mesh.trees.tree(kind) else {
+            return;
+        };
+        let scale = object.scale_sq.sqrt();
+        if !(reach.is_finite() && scale > 0.0) {
+            return;
+        }
+        let max_extent = (width * reach / scale) as f32;
+        if !tree.cut_near(
+            object.local_position,
+            object.scale_sq,
+            reach * reach,
+            max_extent,
+            counters,
+            &mut self.subtrees,
+        ) {
+            return;
+        }
+        *self = TreeCut {
+            live: true,
+            kind: Some(kind),
+            slot,
+            object: Some(object.instance.id()),
+            revision: object.instance.revision(),
+            centre: frame.position,
+            reach,
+            subtrees: std::mem::take(&mut self.subtrees),
+        };
+    }
+}
