@@ -14,6 +14,10 @@ pub struct Topology {
     pub(crate) edge_offsets: Vec<u32>,
     /// Position indices along all polylines.
     pub(crate) edge_points: Vec<u32>,
+    /// Entry `b`: the polyline holding point `b·2^BLOCK_SHIFT` of `edge_points` (or the last
+    /// polyline, for the entry past the last block), so that [`Topology::polyline_of`]
+    /// searches only the few offsets of one block (an eighth of a byte per point).
+    pub(crate) polyline_blocks: Vec<u32>,
     /// Number of distinct faces.
     pub(crate) face_count: usize,
     /// Every edge shared by an even, non-zero number of triangles.
@@ -127,6 +131,7 @@ impl Topology {
         };
 
         let topology = Topology {
+            polyline_blocks: polyline_blocks(&edge_offsets),
             edge_offsets,
             edge_points,
             face_count,
@@ -143,7 +148,10 @@ impl Topology {
 
     /// Bytes held.
     pub(crate) fn memory_bytes(&self) -> usize {
-        (self.edge_offsets.capacity() + self.edge_points.capacity()) * 4
+        (self.edge_offsets.capacity()
+            + self.edge_points.capacity()
+            + self.polyline_blocks.capacity())
+            * 4
     }
 
     /// Number of polylines.
@@ -170,13 +178,46 @@ impl Topology {
     }
 
     /// The polyline (edge id) of the segment whose first end is `edge_points[k]` (`k` not
-    /// the last point of its polyline), by binary search over the offsets, and the segment's
-    /// index in that polyline.
+    /// the last point of its polyline), and the segment's index in that polyline: a binary
+    /// search over the offsets of the polylines that hold points of `k`'s block.
+    #[inline]
     pub(crate) fn polyline_of(&self, k: u32) -> (u32, u32) {
-        // The polyline whose points start at or before `k`: the last offset not above it.
-        let edge = self.edge_offsets.partition_point(|&o| o <= k) - 1;
+        let block = (k >> BLOCK_SHIFT) as usize;
+        // The polylines of the block's first point and of the next block's: `k`'s lies
+        // between them, the last of them whose first point is at most `k`.
+        let (first, last) = (
+            self.polyline_blocks[block] as usize,
+            self.polyline_blocks[block + 1] as usize,
+        );
+        let edge = first + self.edge_offsets[first + 1..=last].partition_point(|&o| o <= k);
         (edge as u32, k - self.edge_offsets[edge])
     }
+}
+
+/// Points of `edge_points` per block of [`Topology::polyline_blocks`], as a power of two.
+const BLOCK_SHIFT: u32 = 5;
+
+/// [`Topology::polyline_blocks`] of the polylines with these offsets: per block of points, the
+/// polyline holding its first point, and past the last block the last polyline (empty without
+/// polylines).
+fn polyline_blocks(edge_offsets: &[u32]) -> Vec<u32> {
+    let points = edge_offsets.last().copied().unwrap_or(0);
+    if points == 0 {
+        return Vec::new();
+    }
+    let last = (edge_offsets.len() - 2) as u32;
+    let blocks = points.div_ceil(1 << BLOCK_SHIFT);
+    let mut out = Vec::with_capacity(blocks as usize + 1);
+    let mut edge = 0usize;
+    for b in 0..blocks {
+        let point = b << BLOCK_SHIFT;
+        while edge_offsets[edge + 1] <= point {
+            edge += 1;
+        }
+        out.push(edge as u32);
+    }
+    out.push(last);
+    out
 }
 
 /// The undirected welded edges of a mesh with the triangles on each, grouped by their smaller
@@ -639,13 +680,18 @@ mod tests {
     /// polylines gives, for polylines of 2 to 6 points, first, middle and last among them.
     #[test]
     fn segment_indices_resolve_to_their_polyline_and_place_in_it() {
-        let lengths = [2u32, 5, 2, 3, 6, 2];
+        // Short and long polylines, so blocks of 32 points hold many or part of one; the
+        // polyline of 40 points ends exactly at a block boundary (point 64).
+        let lengths = [
+            2u32, 5, 2, 3, 4, 6, 2, 40, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 17, 16, 15, 3,
+        ];
         let mut edge_offsets = vec![0u32];
         for &n in &lengths {
             edge_offsets.push(edge_offsets.last().unwrap() + n);
         }
         let points = *edge_offsets.last().unwrap();
         let topology = Topology {
+            polyline_blocks: super::polyline_blocks(&edge_offsets),
             edge_offsets,
             // Distinct position indices, so a wrong end shows.
             edge_points: (0..points).map(|i| 1000 + 7 * i).collect(),
