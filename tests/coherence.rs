@@ -864,3 +864,44 @@ fn vertices_and_edges_off_the_faces_are_found_while_the_faces_are_far() {
         assert!(cached.stats().cache_hits > 3000, "{:?}", cached.stats());
     }
 }
+
+/// A cursor jittering over the wavy sheet keeps its tree cuts for many picks; the sheet moving
+/// under it (back and forth by less than a pick distance, every ten picks) must drop them:
+/// a cut lists the subtrees near the cursor in the mesh's own frame, which the move shifts.
+/// Each pick is compared with a fresh cursor's. (Without the cut's check of the object's
+/// revision, picks after a move came from the old position's subtrees and differed.)
+#[test]
+fn moving_the_object_under_a_jittering_cursor_drops_its_tree_cuts() {
+    for (shift, pd) in [(0.05, 0.02), (0.1, 0.02), (0.1, 0.05), (0.3, 0.05)] {
+        let request = PickRequest {
+            pick_distance: pd,
+            ..PickRequest::default()
+        };
+        let mut scene = Scene::new();
+        let mesh = add_wavy_sheet_mesh(&mut scene);
+        let sheet = scene.add_object(mesh, DAffine3::IDENTITY, 0).unwrap();
+        let mut snapshot = scene.commit();
+        let (mut cached, mut fresh) = (Cursor::new(request).unwrap(), uncached(request));
+        for step in 0..200 {
+            if step % 10 == 5 {
+                let away = ((step / 10) % 2) as f64;
+                let offset = DVec3::new(shift * away, 0.5 * shift * away, 0.0);
+                scene
+                    .set_transform(sheet, DAffine3::from_translation(offset))
+                    .unwrap();
+                snapshot = scene.commit();
+            }
+            let s = step as f64;
+            let p = DVec3::new(
+                0.2 + 0.00125 * s + 0.003 * (1.7 * s).sin(),
+                0.4 + 0.003 * (2.3 * s).cos(),
+                0.03,
+            );
+            assert_eq!(
+                cached.pick(&snapshot, p).unwrap(),
+                fresh.pick(&snapshot, p).unwrap(),
+                "shift {shift}, pd {pd}, step {step}"
+            );
+        }
+    }
+}

@@ -954,7 +954,8 @@ impl WideTree {
     /// most `reach_sq` then lies in one of them, so a walk from them
     /// ([`Self::walk_region_from`]) at a cursor `δ` (in world units) from `centre` finds
     /// everything within world distance `√reach_sq − δ` of the cursor. Returns `false`, with
-    /// `out` unusable, when the cut would hold more than [`CUT_MAX`] subtrees.
+    /// `out` unusable, when the cut would hold more than [`CUT_MAX`] subtrees (or open more
+    /// than 64 nodes at once on its way down).
     pub(crate) fn cut_near(
         &self,
         centre: DVec3,
@@ -1156,18 +1157,13 @@ impl TreeCutBoxes {
         g.present |= 1 << lane;
         self.len += 1;
     }
-
-    /// Number of subtrees.
-    #[cfg(test)]
-    pub(crate) fn len(&self) -> usize {
-        self.len
-    }
 }
 
 /// [`region_bounds8`] for eight boxes of a cut: the squared world distance bound from the
 /// cursor to each box, `f32::INFINITY` for boxes that miss the region (unused lanes get
-/// arbitrary values: the walk masks them out). The same arithmetic as [`region_bound`], in
-/// lanes: the boxes widened by the slack, their gaps from the cursor, the scale.
+/// arbitrary values: the walk masks them out). The same tests as [`region_bounds8`]'s, on
+/// boxes stored whole: each box widened by the slack, its gap from the cursor per axis against
+/// the region box's half-width there, the distance scaled down by the same allowance.
 #[inline(always)]
 fn cut_bounds8(g: &CutGroup, q: &RegionQuery) -> [f32; 8] {
     let reach = (q.hi - q.p).max(q.p - q.lo);
@@ -1850,9 +1846,10 @@ mod wide_tree_tests {
     #[test]
     fn cuts_hold_every_box_within_their_reach_and_walks_from_them_find_what_root_walks_find() {
         // Boxes far from the origin (f32 roundings matter), cuts of random reach and width
-        // around random centres, then regions that the cut covers (circumradius plus the
-        // cursor's distance from the centre within the reach): the nearest box meeting the
-        // region found from the cut is the one found from the root, at the same distance.
+        // around random centres, at world scales below, at and above the mesh's; then regions
+        // that the cut covers (circumradius plus the cursor's distance from the centre within
+        // the reach): the boxes nearest the cursor among those meeting the region (every one
+        // tied at the least distance) are the same from the cut as from the root.
         let mut next = unit_random(0xD1B5_4A32_D192_ED03);
         let offset = DVec3::new(-2000.0, 700.0, 5.0);
         let boxes: Vec<(DVec3, DVec3)> = (0..3000)
@@ -1868,20 +1865,30 @@ mod wide_tree_tests {
         let (tree, order) = WideTree::build(f32_boxes, mesh_build_params());
         let mut cut = TreeCutBoxes::default();
         let (mut cuts, mut compared) = (0, 0);
-        for _ in 0..300 {
+        for round in 0..300 {
+            let scale = [1.0, 0.5, 3.0][round % 3];
+            let scale_sq = scale * scale;
             let centre = offset + DVec3::new(next(), next(), next()) * 10.0;
-            let reach = 0.05 + next() * 1.5;
+            // In local units; the world reach is `scale` times it. Every fourth cut reaches
+            // exactly to some box, which must then be in it whatever the roundings.
+            let mut reach = 0.05 + next() * 1.5;
+            if round % 4 == 3 {
+                let (lo, hi) = boxes[(next() * boxes.len() as f64) as usize % boxes.len()];
+                let d = crate::geom::distance_squared_point_aabb(centre, lo, hi).sqrt();
+                if d > 0.05 && d < 2.0 {
+                    reach = d;
+                }
+            }
             let width = [0.5, 1.0, 2.0, 4.0][(next() * 4.0) as usize % 4];
             let mut counters = TraversalCounters::default();
             if !tree.cut_near(
                 centre,
-                1.0,
-                reach * reach,
+                scale_sq,
+                scale_sq * reach * reach,
                 (width * reach) as f32,
                 &mut counters,
                 &mut cut,
             ) {
-                assert_eq!(cut.len(), CUT_MAX, "a cut refused before it was full");
                 continue;
             }
             cuts += 1;
@@ -1916,11 +1923,23 @@ mod wide_tree_tests {
                 let h = next() * reach / 3f64.sqrt();
                 let room = reach - h * 3f64.sqrt();
                 let dir = DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5).normalize_or_zero();
-                let p = centre + dir * room * next() * 0.999;
-                let q = cube_query(p, h, 10.0);
+                // Now and then a cursor inside a box, whose distance ties at zero.
+                let p = if next() < 0.2 {
+                    let (lo, hi) = boxes[(next() * boxes.len() as f64) as usize % boxes.len()];
+                    (lo + hi) * 0.5
+                } else {
+                    centre + dir * room * next() * 0.999
+                };
+                if (p - centre).length() + h * 3f64.sqrt() > reach * 0.999 {
+                    continue;
+                }
+                let q = RegionQuery {
+                    scale_sq: (scale_sq as f32) * (1.0 - 1e-6),
+                    ..cube_query(p, h, 10.0)
+                };
                 let nearest = |cut: Option<&TreeCutBoxes>| {
                     let mut best = f64::INFINITY;
-                    let mut found = None;
+                    let mut tied = Vec::new();
                     let mut counters = TraversalCounters::default();
                     tree.walk_region_from(&q, cut, &mut best, &mut counters, |f, n, key| {
                         for slot in f..f + n {
@@ -1928,22 +1947,23 @@ mod wide_tree_tests {
                             if !boxes_overlap(lo, hi, p - h, p + h) {
                                 continue;
                             }
-                            let d = crate::geom::distance_squared_point_aabb(p, lo, hi);
-                            if d < *key || (d == *key && found.is_none()) {
+                            let d = crate::geom::distance_squared_point_aabb(p, lo, hi) * scale_sq;
+                            if d < *key {
                                 *key = d;
-                                found = Some(order[slot]);
+                                tied.clear();
+                            }
+                            if d == *key {
+                                tied.push(order[slot]);
                             }
                         }
                     });
-                    (found, best)
+                    tied.sort_unstable();
+                    (tied, best)
                 };
                 let from_root = nearest(None);
                 let from_cut = nearest(Some(&cut));
-                assert_eq!(
-                    from_cut.1, from_root.1,
-                    "cursor {p}, h {h}, cut at {centre}"
-                );
-                compared += usize::from(from_root.0.is_some());
+                assert_eq!(from_cut, from_root, "cursor {p}, h {h}, cut at {centre}");
+                compared += usize::from(!from_root.0.is_empty());
             }
         }
         assert!(

@@ -34,8 +34,8 @@
 //!
 //! * **Tree cuts** for the searches that remain: after a tree search of a kind, the cursor
 //!   keeps a cut of that kind's tree in the winner's object (its subtrees within the answer's
-//!   distance plus [`CUT_STEPS`] recent steps, each no wider than [`CUT_WIDTH`] times that;
-//!   see [`TreeCut`]). The next searches of the kind in that object start from the cut instead
+//!   distance plus [`CUT_STEPS`] recent steps: leaves, or nodes no wider than [`CUT_WIDTH`]
+//!   times that; see [`TreeCut`]). The next searches of the kind in that object start from the cut instead
 //!   of the root while the cursor stays close enough to its centre for the cut to hold all
 //!   that can matter, so a cursor on a large mesh stops walking down through the same upper
 //!   nodes at every pick.
@@ -157,8 +157,8 @@ pub(crate) struct Coherence {
     step_estimate: Option<f64>,
     /// Whether this pick's position is a jump away from the last one.
     jumped: bool,
-    /// Per kind, a cut of the tree of the last winner's object near the cursor, from which
-    /// that kind's searches start while it holds (see [`TreeCut`]).
+    /// Per kind, a cut of that kind's tree in the object of its last searched winner, near
+    /// where it won; the kind's searches start from it while it holds (see [`TreeCut`]).
     cuts: [TreeCut; 3],
 }
 

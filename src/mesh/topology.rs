@@ -179,7 +179,8 @@ impl Topology {
 
     /// The polyline (edge id) of the segment whose first end is `edge_points[k]` (`k` not
     /// the last point of its polyline), and the segment's index in that polyline: a binary
-    /// search over the offsets of the polylines that hold points of `k`'s block.
+    /// search over the offsets of the polylines from the one holding the first point of `k`'s
+    /// block to the one holding the first point of the next.
     #[inline]
     pub(crate) fn polyline_of(&self, k: u32) -> (u32, u32) {
         let block = (k >> BLOCK_SHIFT) as usize;
@@ -677,7 +678,8 @@ mod tests {
     use super::{Topology, sort_by_far_end, weld_identical_positions};
 
     /// Each segment index resolves to the ends, polyline and index in it that walking the
-    /// polylines gives, for polylines of 2 to 6 points, first, middle and last among them.
+    /// polylines gives, for polylines of 2 to 40 points, first, middle and last among them;
+    /// and for single polylines whose lengths end on, before and after a block boundary.
     #[test]
     fn segment_indices_resolve_to_their_polyline_and_place_in_it() {
         // Short and long polylines, so blocks of 32 points hold many or part of one; the
@@ -717,6 +719,23 @@ mod tests {
             got.len(),
             lengths.iter().map(|&n| n as usize - 1).sum::<usize>()
         );
+        for n in [2u32, 31, 32, 33, 64, 65] {
+            let edge_offsets = vec![0, n];
+            let topology = Topology {
+                polyline_blocks: super::polyline_blocks(&edge_offsets),
+                edge_offsets,
+                edge_points: (0..n).collect(),
+                face_count: 0,
+                auto_closed: false,
+                features_on_faces: false,
+            };
+            let got: Vec<_> = topology
+                .segments()
+                .map(|k| topology.polyline_of(k))
+                .collect();
+            let want: Vec<_> = (0..n - 1).map(|k| (0, k)).collect();
+            assert_eq!(got, want, "one polyline of {n} points");
+        }
     }
 
     /// Against the definition: the smallest index with bit-identical coordinates, +0.0 and

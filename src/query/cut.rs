@@ -81,9 +81,10 @@ impl TreeCut {
     }
 
     /// Takes a cut of `object`'s tree of `kind` at the cursor of `frame`, holding everything
-    /// within `reach` (world units) of it; its subtrees are leaves or nodes no wider than
-    /// `width` times the reach (in local units). Counts its box tests in `counters`. A cut
-    /// that would need more than [`crate::bvh::CUT_MAX`] subtrees is not kept (the cut is then not live).
+    /// within `reach` (world units) of it; its subtrees are leaves (of any width) or nodes no
+    /// wider than `width` times the reach (in local units). Counts its box tests in
+    /// `counters`. A cut that [`crate::bvh::WideTree::cut_near`] refuses (more than
+    /// [`crate::bvh::CUT_MAX`] subtrees) is not kept: the cut is then not live.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn take(
         &mut self,
