@@ -160,6 +160,10 @@ pub(crate) struct Coherence {
     /// Per kind, a cut of that kind's tree in the object of its last searched winner, near
     /// where it won; the kind's searches start from it while it holds (see [`TreeCut`]).
     cuts: [TreeCut; 3],
+    /// Cuts to skip per kind, and the current back-off length, after cuts that were refused
+    /// or served fewer than two searches.
+    cut_backoff: [u32; 3],
+    cut_backoff_len: [u32; 3],
 }
 
 /// Work done so far in a query, in child-box tests; an exact primitive computation costs
@@ -669,10 +673,25 @@ impl Coherence {
         let object = frames.get(snapshot, winner.slot, frame);
         let limit = circumradius(request).min(winner.hit.distance);
         let cut = &mut self.cuts[kind_index(kind)];
-        if cut
-            .start_for(object, winner.slot, kind, frame, limit)
-            .is_some()
-        {
+        if cut.covers(object, winner.slot, kind, frame, limit) {
+            return;
+        }
+        // A cut that served fewer than two searches before the cursor left it did not pay for
+        // its walk (as on a mesh of long thin triangles, whose cuts are mostly leaves), nor
+        // does one refused for holding too many subtrees: the kind then waits, exponentially
+        // longer while cuts keep failing, before it takes the next.
+        let index = kind_index(kind);
+        if cut.is_live() {
+            let served = cut.uses();
+            cut.drop_cut();
+            if served < 2 {
+                self.back_off_cuts(index);
+                return;
+            }
+            self.cut_backoff_len[index] = 0;
+        }
+        if self.cut_backoff[index] > 0 {
+            self.cut_backoff[index] -= 1;
             return;
         }
         let step = self.step_estimate.unwrap_or(request.pick_distance * 0.25);
@@ -686,6 +705,15 @@ impl Coherence {
             CUT_WIDTH,
             &mut scratch.counters,
         );
+        if !cut.is_live() {
+            self.back_off_cuts(index);
+        }
+    }
+
+    fn back_off_cuts(&mut self, index: usize) {
+        let len = (self.cut_backoff_len[index] * 2).clamp(1, MAX_BACKOFF);
+        self.cut_backoff_len[index] = len;
+        self.cut_backoff[index] = len;
     }
 
     /// The previous winner re-evaluated at this position, if it still meets the region.

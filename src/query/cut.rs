@@ -12,6 +12,8 @@
 //! root finds: the subtrees hold every primitive that could meet the region and beat the best,
 //! and the same node and leaf tests run below them.
 
+use std::cell::Cell;
+
 use glam::DVec3;
 
 use crate::bvh::{TraversalCounters, TreeCutBoxes};
@@ -31,6 +33,8 @@ pub(crate) struct TreeCut {
     /// World distance from `centre` within which every primitive lies in `subtrees`.
     reach: f64,
     subtrees: TreeCutBoxes,
+    /// Searches that started from the cut since it was taken.
+    uses: Cell<u32>,
 }
 
 /// The circumradius of the region: nothing farther from the cursor meets it.
@@ -42,6 +46,21 @@ pub(crate) fn region_circumradius(frame: &QueryFrame) -> f64 {
 }
 
 impl TreeCut {
+    /// Whether the cut is live (for any kind and object).
+    pub(crate) fn is_live(&self) -> bool {
+        self.live
+    }
+
+    /// Searches that started from the cut since it was taken.
+    pub(crate) fn uses(&self) -> u32 {
+        self.uses.get()
+    }
+
+    /// Forgets the cut, keeping its storage.
+    pub(crate) fn drop_cut(&mut self) {
+        self.live = false;
+    }
+
     /// Whether the cut is live and of `kind`'s tree.
     #[inline]
     pub(crate) fn serves(&self, kind: EntityKind) -> bool {
@@ -50,7 +69,8 @@ impl TreeCut {
 
     /// The subtrees to walk from for a search of `kind` in `object` (at `slot`) at `frame`
     /// that needs only what lies within `limit` (world units) of the cursor, or `None` when
-    /// the cut is not for that object and kind or does not reach that far.
+    /// the cut is not for that object and kind or does not reach that far ([`Self::covers`]).
+    /// Counts the search as a use of the cut.
     #[inline]
     pub(crate) fn start_for(
         &self,
@@ -60,13 +80,32 @@ impl TreeCut {
         frame: &QueryFrame,
         limit: f64,
     ) -> Option<&TreeCutBoxes> {
+        if !self.covers(object, slot, kind, frame, limit) {
+            return None;
+        }
+        self.uses.set(self.uses.get().saturating_add(1));
+        Some(&self.subtrees)
+    }
+
+    /// Whether the cut is live, of `kind`'s tree in `object` (at `slot`, unchanged since the
+    /// cut was taken), and holds everything within `limit` (world units) of the cursor of
+    /// `frame`.
+    #[inline]
+    pub(crate) fn covers(
+        &self,
+        object: &ObjectFrame<'_>,
+        slot: u32,
+        kind: EntityKind,
+        frame: &QueryFrame,
+        limit: f64,
+    ) -> bool {
         let same = self.live
             && self.slot == slot
             && self.kind == Some(kind)
             && self.object == Some(object.instance.id())
             && self.revision == object.instance.revision();
         if !same {
-            return None;
+            return false;
         }
         let position = frame.position;
         // Far above the rounding of the distances involved, which scales with the largest
@@ -76,8 +115,7 @@ impl TreeCut {
                 + self.centre.abs().max_element()
                 + position.abs().max_element()
                 + limit.min(f64::MAX));
-        let needed = limit * (1.0 + 1e-9) + self.centre.distance(position) + slack;
-        (needed <= self.reach).then_some(&self.subtrees)
+        limit * (1.0 + 1e-9) + self.centre.distance(position) + slack <= self.reach
     }
 
     /// Takes a cut of `object`'s tree of `kind` at the cursor of `frame`, holding everything
@@ -124,6 +162,7 @@ impl TreeCut {
             centre: frame.position,
             reach,
             subtrees: std::mem::take(&mut self.subtrees),
+            uses: Cell::new(0),
         };
     }
 }
