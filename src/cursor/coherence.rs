@@ -38,7 +38,8 @@
 //!   times that; see [`TreeCut`]). The next searches of the kind in that object start from the cut instead
 //!   of the root while the cursor stays close enough to its centre for the cut to hold all
 //!   that can matter, so a cursor on a large mesh stops walking down through the same upper
-//!   nodes at every pick.
+//!   nodes at every pick. Cuts that are refused (too many subtrees) or serve fewer than two
+//!   searches back off like zones (a mesh of long thin triangles, whose cuts are all leaves).
 //!
 //! All of these are exact: a listed primitive is evaluated with the same function as in a fresh
 //! search, an unlisted one provably cannot meet the region, a warm start is a genuine
