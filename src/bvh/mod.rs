@@ -5,7 +5,7 @@
 //! into leaf order ("direct layout"), so a leaf's `first_index .. first_index + prim_count`
 //! indexes our primitive arrays without obvhs's `primitive_indices` indirection.
 
-use glam::{DVec3, Vec3, Vec3A, Vec4};
+use glam::{BVec4A, DVec3, Vec3, Vec3A, Vec4};
 use obvhs::{
     BvhBuildParams, aabb::Aabb, bvh2::Bvh2, bvh2::reinsertion::ReinsertionOptimizer,
     cwbvh::node::CwBvhNode, ploc::PlocBuilder,
@@ -558,15 +558,21 @@ fn region_bounds8(node: &CwBvhNode, q: &RegionQuery) -> [f32; 8] {
             let d = low.max(Vec4::ZERO).max(-high);
             (d.cmple(Vec4::splat(reach[a])), d * d)
         };
-        let (mx, dx) = axis(0);
-        let (my, dy) = axis(1);
-        let (mz, dz) = axis(2);
-        // Scaled down by 1e-5, far above the f32 rounding of the three products and two sums
-        // (and of the scale's own product), so the bound stays below the exact one.
-        let d2 = (dx + dy + dz) * Vec4::splat(q.scale_sq * (1.0 - 1e-5));
-        Vec4::select(mx & my & mz, d2, Vec4::INFINITY).write_to_slice(&mut out[4 * h..]);
+        lane_bounds([axis(0), axis(1), axis(2)], q.scale_sq).write_to_slice(&mut out[4 * h..]);
     }
     out
+}
+
+/// Four lanes' bounds from their per-axis tests (whether the box meets the region on that
+/// axis, and its squared gap from the cursor there): the squared distance times the world
+/// scale, scaled down by 1e-5 (far above the `f32` rounding of the three products and two sums
+/// and of the scale's own product, so the bound stays below the exact one), or infinity where
+/// the box misses the region.
+#[inline(always)]
+fn lane_bounds(axes: [(BVec4A, Vec4); 3], scale_sq: f32) -> Vec4 {
+    let [(mx, dx), (my, dy), (mz, dz)] = axes;
+    let d2 = (dx + dy + dz) * Vec4::splat(scale_sq * (1.0 - 1e-5));
+    Vec4::select(mx & my & mz, d2, Vec4::INFINITY)
 }
 
 /// Bit `c` set for each non-empty child `c` of a wide node (empty ones have a zero meta
@@ -1176,11 +1182,7 @@ fn cut_bounds8(g: &CutGroup, q: &RegionQuery) -> [f32; 8] {
             let d = (lo - p).max(Vec4::ZERO).max(p - hi);
             (d.cmple(Vec4::splat(reach[a])), d * d)
         };
-        let (mx, dx) = axis(0);
-        let (my, dy) = axis(1);
-        let (mz, dz) = axis(2);
-        let d2 = (dx + dy + dz) * Vec4::splat(q.scale_sq * (1.0 - 1e-5));
-        Vec4::select(mx & my & mz, d2, Vec4::INFINITY).write_to_slice(&mut out[4 * h..]);
+        lane_bounds([axis(0), axis(1), axis(2)], q.scale_sq).write_to_slice(&mut out[4 * h..]);
     }
     out
 }
@@ -1756,6 +1758,26 @@ mod wide_tree_tests {
         }
     }
 
+    /// 3 000 boxes up to 0.05 wide with corners uniform in the 10-wide cube at `offset`, in
+    /// `f64`; the tree over them (rounded outwards to `f32`) and its leaf order.
+    fn scattered_box_tree(
+        next: &mut impl FnMut() -> f64,
+        offset: DVec3,
+    ) -> (Vec<(DVec3, DVec3)>, WideTree, Vec<u32>) {
+        let boxes: Vec<(DVec3, DVec3)> = (0..3000)
+            .map(|_| {
+                let lo = offset + DVec3::new(next(), next(), next()) * 10.0;
+                (lo, lo + DVec3::new(next(), next(), next()) * 0.05)
+            })
+            .collect();
+        let f32_boxes = boxes
+            .iter()
+            .map(|&(lo, hi)| outward_f32_box(lo, hi))
+            .collect();
+        let (tree, order) = WideTree::build(f32_boxes, mesh_build_params());
+        (boxes, tree, order)
+    }
+
     /// A tree over 2 000 random boxes: corners uniform in the cube `spread` wide at `offset`,
     /// sizes uniform up to `size` per axis.
     fn random_box_tree(
@@ -1803,17 +1825,7 @@ mod wide_tree_tests {
         // way is culled as missing the region.
         let mut next = unit_random(0x9E37_79B9_7F4A_7C15);
         let offset = DVec3::new(1000.0, -500.0, 3.0);
-        let boxes: Vec<(DVec3, DVec3)> = (0..3000)
-            .map(|_| {
-                let lo = offset + DVec3::new(next(), next(), next()) * 10.0;
-                (lo, lo + DVec3::new(next(), next(), next()) * 0.05)
-            })
-            .collect();
-        let f32_boxes = boxes
-            .iter()
-            .map(|&(lo, hi)| outward_f32_box(lo, hi))
-            .collect();
-        let (tree, order) = WideTree::build(f32_boxes, mesh_build_params());
+        let (boxes, tree, order) = scattered_box_tree(&mut next, offset);
         let mut slot_of = vec![0usize; boxes.len()];
         for (slot, &primitive) in order.iter().enumerate() {
             slot_of[primitive as usize] = slot;
@@ -1852,17 +1864,7 @@ mod wide_tree_tests {
         // tied at the least distance) are the same from the cut as from the root.
         let mut next = unit_random(0xD1B5_4A32_D192_ED03);
         let offset = DVec3::new(-2000.0, 700.0, 5.0);
-        let boxes: Vec<(DVec3, DVec3)> = (0..3000)
-            .map(|_| {
-                let lo = offset + DVec3::new(next(), next(), next()) * 10.0;
-                (lo, lo + DVec3::new(next(), next(), next()) * 0.05)
-            })
-            .collect();
-        let f32_boxes = boxes
-            .iter()
-            .map(|&(lo, hi)| outward_f32_box(lo, hi))
-            .collect();
-        let (tree, order) = WideTree::build(f32_boxes, mesh_build_params());
+        let (boxes, tree, order) = scattered_box_tree(&mut next, offset);
         let mut cut = TreeCutBoxes::default();
         let (mut cuts, mut compared) = (0, 0);
         for round in 0..300 {

@@ -481,88 +481,86 @@ fn search_kind(
 ) {
     // One walk per kind, each with its evaluation inlined in the leaf loop: no call and no
     // kind dispatch per primitive.
+    let search = KindSearch {
+        object,
+        slot,
+        kind,
+        priority,
+        frame,
+        cut,
+    };
     match kind {
-        EntityKind::Vertex => search_with(
-            object,
-            slot,
-            kind,
-            priority,
-            frame,
-            cut,
-            best,
-            counters,
-            |i, key| object.vertex_hit(frame, i, key, true),
-        ),
-        EntityKind::Edge => search_with(
-            object,
-            slot,
-            kind,
-            priority,
-            frame,
-            cut,
-            best,
-            counters,
-            |i, key| object.edge_hit(frame, i, key, true),
-        ),
-        EntityKind::Face => search_with(
-            object,
-            slot,
-            kind,
-            priority,
-            frame,
-            cut,
-            best,
-            counters,
-            |i, key| object.face_hit(frame, i, key, true),
-        ),
+        EntityKind::Vertex => search.run(best, counters, |i, key| {
+            object.vertex_hit(frame, i, key, true)
+        }),
+        EntityKind::Edge => search.run(best, counters, |i, key| {
+            object.edge_hit(frame, i, key, true)
+        }),
+        EntityKind::Face => search.run(best, counters, |i, key| {
+            object.face_hit(frame, i, key, true)
+        }),
         EntityKind::Interior => {}
     }
 }
 
-/// [`search_kind`] with the kind's evaluation `evaluate(primitive slot, key)`.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn search_with(
-    object: &ObjectFrame<'_>,
+/// One kind's search in one object, as [`search_kind`] sets it up.
+struct KindSearch<'a, 'o> {
+    object: &'a ObjectFrame<'o>,
     slot: u32,
     kind: EntityKind,
     priority: Priority,
-    frame: &QueryFrame,
-    cut: Option<&TreeCut>,
-    best: &mut Option<Candidate>,
-    counters: &mut TraversalCounters,
-    evaluate: impl Fn(usize, f64) -> Option<Hit>,
-) {
-    let Some(tree) = object.instance.mesh.trees.tree(kind) else {
-        return;
-    };
-    let mut best_key = best.map_or(f64::INFINITY, |b| prune_key(b.hit.distance));
-    // Nearest priority mixes kinds in one ranking: a later kind must still beat the best so
-    // far; topology priority searches one kind at a time, so the same rule applies.
-    let query = object.region_query();
-    // What can still matter lies within the region's circumradius and within the best
-    // candidate's distance (the key is at least its square).
-    let start = cut.and_then(|cut| {
-        let limit = region_circumradius(frame).min(best_key.sqrt());
-        cut.start_for(object, slot, kind, frame, limit)
-    });
-    let leaf = |first, count, key: &mut f64| {
-        for i in first..first + count {
-            if let Some(hit) = evaluate(i, *key) {
-                offer(
-                    best,
-                    priority,
-                    Candidate {
-                        hit,
-                        slot,
-                        primitive: i as u32,
-                    },
-                );
-                *key = prune_key(best.expect("just offered").hit.distance);
+    frame: &'a QueryFrame,
+    cut: Option<&'a TreeCut>,
+}
+
+impl KindSearch<'_, '_> {
+    /// The search with the kind's evaluation `evaluate(primitive slot, key)`.
+    #[inline(always)]
+    fn run(
+        &self,
+        best: &mut Option<Candidate>,
+        counters: &mut TraversalCounters,
+        evaluate: impl Fn(usize, f64) -> Option<Hit>,
+    ) {
+        let KindSearch {
+            object,
+            slot,
+            kind,
+            priority,
+            frame,
+            cut,
+        } = *self;
+        let Some(tree) = object.instance.mesh.trees.tree(kind) else {
+            return;
+        };
+        let mut best_key = best.map_or(f64::INFINITY, |b| prune_key(b.hit.distance));
+        // Nearest priority mixes kinds in one ranking: a later kind must still beat the best so
+        // far; topology priority searches one kind at a time, so the same rule applies.
+        let query = object.region_query();
+        // What can still matter lies within the region's circumradius and within the best
+        // candidate's distance (the key is at least its square).
+        let start = cut.and_then(|cut| {
+            let limit = region_circumradius(frame).min(best_key.sqrt());
+            cut.start_for(object, slot, kind, frame, limit)
+        });
+        let leaf = |first, count, key: &mut f64| {
+            for i in first..first + count {
+                if let Some(hit) = evaluate(i, *key) {
+                    offer(
+                        best,
+                        priority,
+                        Candidate {
+                            hit,
+                            slot,
+                            primitive: i as u32,
+                        },
+                    );
+                    *key = prune_key(best.expect("just offered").hit.distance);
+                }
             }
-        }
-    };
-    tree.walk_region_from(&query, start, &mut best_key, counters, leaf);
+        };
+        tree.walk_region_from(&query, start, &mut best_key, counters, leaf);
+    }
 }
 
 impl ObjectFrame<'_> {
