@@ -575,6 +575,15 @@ fn lane_bounds(axes: [(BVec4A, Vec4); 3], scale_sq: f32) -> Vec4 {
     Vec4::select(mx & my & mz, d2, Vec4::INFINITY)
 }
 
+/// Bit `c` set for each of the eight lanes whose bound is at most `limit` (two four-lane
+/// compares).
+#[inline(always)]
+fn lanes_within(bounds: &[f32; 8], limit: Vec4) -> u32 {
+    let low = Vec4::from_slice(&bounds[..4]).cmple(limit).bitmask();
+    let high = Vec4::from_slice(&bounds[4..]).cmple(limit).bitmask();
+    low | high << 4
+}
+
 /// Bit `c` set for each non-empty child `c` of a wide node (empty ones have a zero meta
 /// byte), and the number of non-empty children; with word arithmetic on the eight meta bytes.
 #[inline(always)]
@@ -881,13 +890,12 @@ impl WideTree {
         N: FnMut(&CwBvhNode) -> [f32; 8],
         L: FnMut(usize, usize, &mut f64),
     {
-        counters.nodes_visited += 1;
-        if root_bound == f64::INFINITY || root_bound > *best {
+        let Some(root) = root_entry(root_bound, *best, counters) else {
             return;
-        }
+        };
         self.walk_stack(
             &mut WideStack::new(),
-            Some((0, 0, root_bound)),
+            Some(root),
             best,
             counters,
             node_bounds,
@@ -917,21 +925,18 @@ impl WideTree {
         let mut stack = WideStack::new();
         let next = match cut {
             None => {
-                counters.nodes_visited += 1;
                 let root_bound = region_bound(q, self.bounds.min, self.bounds.max);
-                if root_bound == f64::INFINITY || root_bound > *best {
+                let Some(root) = root_entry(root_bound, *best, counters) else {
                     return;
-                }
-                Some((0, 0, root_bound))
+                };
+                Some(root)
             }
             Some(cut) => {
                 counters.nodes_visited += cut.len as u64;
                 let limit = Vec4::splat(f32_at_least(*best).min(f32::MAX));
                 for group in &cut.groups {
                     let bounds = cut_bounds8(group, q);
-                    let low = Vec4::from_slice(&bounds[..4]).cmple(limit).bitmask();
-                    let high = Vec4::from_slice(&bounds[4..]).cmple(limit).bitmask();
-                    let mut survivors = (low | high << 4) & group.present;
+                    let mut survivors = lanes_within(&bounds, limit) & group.present;
                     while survivors != 0 {
                         let c = survivors.trailing_zeros() as usize;
                         survivors &= survivors - 1;
@@ -1004,9 +1009,7 @@ impl WideTree {
             let (children_present, present) = child_mask(node);
             counters.nodes_visited += u64::from(present);
             let bounds = region_bounds8(node, &ball);
-            let low = Vec4::from_slice(&bounds[..4]).cmple(limit).bitmask();
-            let high = Vec4::from_slice(&bounds[4..]).cmple(limit).bitmask();
-            let mut near = (low | high << 4) & children_present;
+            let mut near = lanes_within(&bounds, limit) & children_present;
             if near == 0 {
                 continue;
             }
@@ -1080,9 +1083,7 @@ impl WideTree {
             let (children_present, present) = child_mask(node);
             counters.nodes_visited += u64::from(present);
             let bounds = node_bounds(node);
-            let low = Vec4::from_slice(&bounds[..4]).cmple(limit).bitmask();
-            let high = Vec4::from_slice(&bounds[4..]).cmple(limit).bitmask();
-            let mut survivors = (low | high << 4) & children_present;
+            let mut survivors = lanes_within(&bounds, limit) & children_present;
             let mut n = 0;
             while survivors != 0 {
                 let c = survivors.trailing_zeros() as usize;
@@ -1111,6 +1112,19 @@ impl WideTree {
             }
         }
     }
+}
+
+/// The root as the first entry of a walk, counted as a visit; `None` when its bound culls it
+/// (infinity: it misses the query) or exceeds `best`.
+#[inline(always)]
+fn root_entry(
+    root_bound: f64,
+    best: f64,
+    counters: &mut TraversalCounters,
+) -> Option<(u32, u32, f64)> {
+    counters.nodes_visited += 1;
+    let culled = root_bound == f64::INFINITY || root_bound > best;
+    (!culled).then_some((0, 0, root_bound))
 }
 
 /// Walk entries name a node by its index, or a leaf's first primitive slot with this bit set.

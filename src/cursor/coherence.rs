@@ -220,10 +220,7 @@ fn kind_index(kind: EntityKind) -> usize {
 }
 
 fn circumradius(request: &PickRequest) -> f64 {
-    match request.shape {
-        RegionShape::Cube => request.pick_distance * 3f64.sqrt(),
-        RegionShape::Sphere => request.pick_distance,
-    }
+    request.shape.circumradius(request.pick_distance)
 }
 
 /// Rounding allowance of the zone tests. Distances are computed in `f64` from the objects'
@@ -673,7 +670,8 @@ impl Coherence {
         };
         let object = frames.get(snapshot, winner.slot, frame);
         let limit = circumradius(request).min(winner.hit.distance);
-        let cut = &mut self.cuts[kind_index(kind)];
+        let index = kind_index(kind);
+        let cut = &mut self.cuts[index];
         if cut.covers(object, winner.slot, kind, frame, limit) {
             return;
         }
@@ -681,7 +679,6 @@ impl Coherence {
         // its walk (as on a mesh of long thin triangles, whose cuts are mostly leaves), nor
         // does one refused for holding too many subtrees: the kind then waits, exponentially
         // longer while cuts keep failing, before it takes the next.
-        let index = kind_index(kind);
         if cut.is_live() {
             let served = cut.uses();
             cut.drop_cut();

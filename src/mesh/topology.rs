@@ -677,6 +677,18 @@ mod tests {
 
     use super::{Topology, sort_by_far_end, weld_identical_positions};
 
+    /// A topology of polylines alone, with its block table.
+    fn polylines(edge_offsets: Vec<u32>, edge_points: Vec<u32>) -> Topology {
+        Topology {
+            polyline_blocks: super::polyline_blocks(&edge_offsets),
+            edge_offsets,
+            edge_points,
+            face_count: 0,
+            auto_closed: false,
+            features_on_faces: false,
+        }
+    }
+
     /// Each segment index resolves to the ends, polyline and index in it that walking the
     /// polylines gives, for polylines of 2 to 40 points, first, middle and last among them;
     /// and for single polylines whose lengths end on, before and after a block boundary.
@@ -692,15 +704,8 @@ mod tests {
             edge_offsets.push(edge_offsets.last().unwrap() + n);
         }
         let points = *edge_offsets.last().unwrap();
-        let topology = Topology {
-            polyline_blocks: super::polyline_blocks(&edge_offsets),
-            edge_offsets,
-            // Distinct position indices, so a wrong end shows.
-            edge_points: (0..points).map(|i| 1000 + 7 * i).collect(),
-            face_count: 0,
-            auto_closed: false,
-            features_on_faces: false,
-        };
+        // Distinct position indices, so a wrong end shows.
+        let topology = polylines(edge_offsets, (0..points).map(|i| 1000 + 7 * i).collect());
         let mut want = Vec::new();
         for e in 0..topology.edge_count() {
             for (k, w) in topology.edge(e).windows(2).enumerate() {
@@ -720,15 +725,7 @@ mod tests {
             lengths.iter().map(|&n| n as usize - 1).sum::<usize>()
         );
         for n in [2u32, 31, 32, 33, 64, 65] {
-            let edge_offsets = vec![0, n];
-            let topology = Topology {
-                polyline_blocks: super::polyline_blocks(&edge_offsets),
-                edge_offsets,
-                edge_points: (0..n).collect(),
-                face_count: 0,
-                auto_closed: false,
-                features_on_faces: false,
-            };
+            let topology = polylines(vec![0, n], (0..n).collect());
             let got: Vec<_> = topology
                 .segments()
                 .map(|k| topology.polyline_of(k))

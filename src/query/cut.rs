@@ -17,7 +17,7 @@ use std::cell::Cell;
 use glam::DVec3;
 
 use crate::bvh::{TraversalCounters, TreeCutBoxes};
-use crate::query::{EntityKind, ObjectFrame, QueryFrame, RegionShape};
+use crate::query::{EntityKind, ObjectFrame, QueryFrame};
 use crate::scene::ObjectId;
 
 /// A cut of one object's tree of one kind near `centre` (see the module docs).
@@ -35,14 +35,6 @@ pub(crate) struct TreeCut {
     subtrees: TreeCutBoxes,
     /// Searches that started from the cut since it was taken.
     uses: Cell<u32>,
-}
-
-/// The circumradius of the region: nothing farther from the cursor meets it.
-pub(crate) fn region_circumradius(frame: &QueryFrame) -> f64 {
-    match frame.shape {
-        RegionShape::Cube => frame.h * 3f64.sqrt(),
-        RegionShape::Sphere => frame.h,
-    }
 }
 
 impl TreeCut {

@@ -143,6 +143,17 @@ pub enum RegionShape {
     Sphere,
 }
 
+impl RegionShape {
+    /// The circumradius of the region of this shape and half-size (pick distance) `h`, in
+    /// any orientation: nothing farther from the cursor meets it.
+    pub(crate) fn circumradius(self, h: f64) -> f64 {
+        match self {
+            RegionShape::Cube => h * 3f64.sqrt(),
+            RegionShape::Sphere => h,
+        }
+    }
+}
+
 /// What to pick and how: the settings a cursor carries.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PickRequest {

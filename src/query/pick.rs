@@ -4,7 +4,7 @@ use std::cmp::Ordering;
 
 use glam::{DAffine3, DMat3, DQuat, DVec3};
 
-use super::cut::{TreeCut, region_circumradius};
+use super::cut::TreeCut;
 use super::{
     EntityFilter, EntityKind, Hit, NO_INDEX, PickRequest, Priority, RegionShape, check_position,
     compare_hits,
@@ -540,7 +540,7 @@ impl KindSearch<'_, '_> {
         // What can still matter lies within the region's circumradius and within the best
         // candidate's distance (the key is at least its square).
         let start = cut.and_then(|cut| {
-            let limit = region_circumradius(frame).min(best_key.sqrt());
+            let limit = frame.shape.circumradius(frame.h).min(best_key.sqrt());
             cut.start_for(object, slot, kind, frame, limit)
         });
         let leaf = |first, count, key: &mut f64| {
