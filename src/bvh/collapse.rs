@@ -310,9 +310,9 @@ fn subtree_sizes<'a>(bvh2: &Bvh2, max_leaf: u32, per_node: &'a mut Vec<[u32; 2]>
 #[cfg(test)]
 mod tests {
     use glam::Vec3A;
-    use obvhs::{BvhBuildParams, aabb::Aabb};
+    use obvhs::aabb::Aabb;
 
-    use crate::bvh::WideTree;
+    use crate::bvh::{WideTree, mesh_build_params};
 
     /// Boxes of a deterministic pseudo-random scatter (small boxes, some flat or degenerate).
     fn scatter(n: usize) -> Vec<Aabb> {
@@ -342,7 +342,7 @@ mod tests {
     fn collapsed_trees_cover_every_primitive_once_inside_their_child_boxes() {
         for n in [1, 2, 3, 4, 5, 9, 24, 100, 2000] {
             let boxes = scatter(n);
-            let (tree, order) = WideTree::build(boxes.clone(), BvhBuildParams::fast_build());
+            let (tree, order) = WideTree::build(boxes.clone(), mesh_build_params());
             assert_eq!(order.len(), n);
             let mut seen = vec![0u32; n];
             // (node, box its parent decoded for it)
@@ -641,11 +641,10 @@ mod shape_tests {
 
     #[test]
     fn identical_boxes_build_trees_with_every_primitive_once() {
-        use crate::bvh::WideTree;
-        use obvhs::BvhBuildParams;
+        use crate::bvh::{WideTree, mesh_build_params};
         for n in [1usize, 2, 7, 8, 9, 25, 1000, 5000] {
             let boxes = vec![Aabb::new(Vec3A::splat(3.0), Vec3A::splat(3.0)); n];
-            let (tree, order) = WideTree::build(boxes.clone(), BvhBuildParams::fast_build());
+            let (tree, order) = WideTree::build(boxes.clone(), mesh_build_params());
             let mut sorted = order.clone();
             sorted.sort();
             assert_eq!(sorted, (0..n as u32).collect::<Vec<_>>());

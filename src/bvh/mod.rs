@@ -7,13 +7,13 @@
 
 use glam::{BVec4A, DVec3, Vec3, Vec3A, Vec4};
 use obvhs::{
-    BvhBuildParams, aabb::Aabb, bvh2::Bvh2, bvh2::reinsertion::ReinsertionOptimizer,
-    cwbvh::node::CwBvhNode, ploc::PlocBuilder,
+    aabb::Aabb, bvh2::Bvh2, bvh2::reinsertion::ReinsertionOptimizer, cwbvh::node::CwBvhNode,
 };
 
 use crate::mesh::{Topology, TreeInputs};
 
 mod collapse;
+mod ploc;
 
 /// An axis-aligned box in mesh-local `f32` coordinates (relative to the mesh centre).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -128,7 +128,7 @@ pub(crate) struct WideTree {
 pub(crate) struct TreeBuilder {
     /// The boxes of the tree to build next, filled by the caller; consumed by the build.
     pub boxes: Vec<Aabb>,
-    ploc: PlocBuilder,
+    ploc: ploc::PlocBuffers,
     binary: Bvh2,
     reinsertion: ReinsertionOptimizer,
     sizes: Vec<[u32; 2]>,
@@ -137,7 +137,7 @@ pub(crate) struct TreeBuilder {
 impl WideTree {
     /// Builds a tree over `boxes`; returns it and the leaf order (`order[slot] = primitive`).
     #[cfg(test)]
-    fn build(boxes: Vec<Aabb>, params: BvhBuildParams) -> (WideTree, Vec<u32>) {
+    fn build(boxes: Vec<Aabb>, params: BuildParams) -> (WideTree, Vec<u32>) {
         let mut builder = TreeBuilder {
             boxes,
             ..TreeBuilder::default()
@@ -147,7 +147,7 @@ impl WideTree {
 
     /// Builds a tree over `builder.boxes` (left empty); returns it and the leaf order
     /// (`order[slot] = primitive`).
-    fn build_with(builder: &mut TreeBuilder, params: BvhBuildParams) -> (WideTree, Vec<u32>) {
+    fn build_with(builder: &mut TreeBuilder, params: BuildParams) -> (WideTree, Vec<u32>) {
         let boxes = &mut builder.boxes;
         if boxes.is_empty() {
             return (WideTree::default(), Vec::new());
@@ -175,34 +175,20 @@ impl WideTree {
         // are then the first touch of their pages (growing them would write every node twice).
         let n = boxes.len();
         if builder.binary.nodes.capacity() < 2 * n - 1 {
-            builder.ploc = PlocBuilder::with_capacity(n);
             builder.binary = Bvh2::zeroed(n);
         }
-        // obvhs's PLOC build and reinsertion, then our greedy collapse into wide nodes
-        // (`collapse`): no ray-octant child ordering (our traversals order children by
+        // Our PLOC build (`ploc`) and obvhs's reinsertion, then our greedy collapse into wide
+        // nodes (`collapse`): no ray-octant child ordering (our traversals order children by
         // distance) and no cost table.
         let binary = &mut builder.binary;
-        let mut indices = std::mem::take(&mut binary.primitive_indices);
-        indices.clear();
-        indices.extend(0..n as u32);
-        builder.ploc.build_with_bvh(
-            binary,
-            params.ploc_search_distance,
-            boxes,
-            indices,
-            params.sort_precision,
-            params.search_depth_threshold,
-        );
+        ploc::build(&mut builder.ploc, binary, boxes);
         boxes.clear();
         builder
             .reinsertion
             .run(binary, params.reinsertion_batch_ratio, None);
         let bounds = *binary.nodes[0].aabb();
-        let (mut nodes, order) = collapse::collapse(
-            binary,
-            params.max_prims_per_leaf.clamp(1, 3),
-            &mut builder.sizes,
-        );
+        let (mut nodes, order) =
+            collapse::collapse(binary, params.max_prims_per_leaf, &mut builder.sizes);
         nodes.shrink_to_fit();
         (WideTree { nodes, bounds }, order)
     }
@@ -245,16 +231,26 @@ pub(crate) struct EntityTrees {
     pub vertex_points: Vec<u32>,
 }
 
-/// Build preset for mesh trees: obvhs's `fast_build` (PLOC and a light reinsertion pass)
-/// with PLOC's search over the 2 nearest neighbours in Morton order instead of 6, converted to
-/// the 8-wide layout with up to 3 primitives per leaf. Mesh triangles in Morton order are
-/// already good merge partners: against the search over 6, a million-triangle torus builds in
-/// 4 % less time with queries within 1 % (nearest face −0.2 %, rays +0.9 % instructions), and
-/// the CAD plate's queries take 5–6 % fewer instructions. A search over 14 was worse on both.
-fn mesh_build_params() -> BvhBuildParams {
-    BvhBuildParams {
-        ploc_search_distance: obvhs::ploc::PlocSearchDistance::VeryLow,
-        ..BvhBuildParams::fast_build()
+/// How a tree is built beyond the PLOC clustering (`ploc`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct BuildParams {
+    /// Share of the binary nodes obvhs's reinsertion pass tries to move (0: no pass).
+    reinsertion_batch_ratio: f32,
+    /// Most primitives in a wide tree's leaf, 1 to 3 (the wide node's leaf encoding).
+    max_prims_per_leaf: u32,
+}
+
+/// Build preset for mesh trees: PLOC with a search over the 2 nearest neighbours in Morton
+/// order (`ploc`), obvhs's light reinsertion pass of its `fast_build` preset (2 % of the
+/// nodes), and up to 3 primitives per leaf. Mesh triangles in Morton order are already good
+/// merge partners: against a search over 6 (obvhs's `fast_build`), a million-triangle torus
+/// built in 4 % less time with queries within 1 % (nearest face −0.2 %, rays +0.9 %
+/// instructions), and the CAD plate's queries took 5–6 % fewer instructions. A search over
+/// 14 was worse on both.
+fn mesh_build_params() -> BuildParams {
+    BuildParams {
+        reinsertion_batch_ratio: 0.02,
+        max_prims_per_leaf: 3,
     }
 }
 
@@ -263,8 +259,8 @@ fn mesh_build_params() -> BvhBuildParams {
 /// improves: on the 100k torus (45 000 vertex entities, 69 000 feature segments) it cost 6 % of
 /// the mesh build and changed the default request's picks by 0.1–0.4 % of their instructions
 /// (fewer without it).
-fn feature_build_params() -> BvhBuildParams {
-    BvhBuildParams {
+fn feature_build_params() -> BuildParams {
+    BuildParams {
         reinsertion_batch_ratio: 0.0,
         ..mesh_build_params()
     }
@@ -1290,7 +1286,8 @@ fn walk_binary<B, L>(
     let Some(root) = nodes.first() else {
         return;
     };
-    let node_box = |n: &obvhs::bvh2::node::Bvh2Node| (n.aabb.min.as_dvec3(), n.aabb.max.as_dvec3());
+    let node_box =
+        |n: &obvhs::bvh2::node::Bvh2Node| (n.aabb().min.as_dvec3(), n.aabb().max.as_dvec3());
     counters.nodes_visited += 1;
     let (lo, hi) = node_box(root);
     let root_bound = bound(lo, hi);
@@ -1470,7 +1467,12 @@ impl FrozenObjectTree {
     /// scene): when it does not, no object's box meets it either.
     pub(crate) fn root_meets(&self, min: DVec3, max: DVec3) -> bool {
         self.tree.nodes.first().is_some_and(|root| {
-            boxes_overlap(root.aabb.min.as_dvec3(), root.aabb.max.as_dvec3(), min, max)
+            boxes_overlap(
+                root.aabb().min.as_dvec3(),
+                root.aabb().max.as_dvec3(),
+                min,
+                max,
+            )
         })
     }
 
@@ -1478,7 +1480,13 @@ impl FrozenObjectTree {
     /// the rounding in distances computed in world space.
     pub(crate) fn magnitude(&self) -> f64 {
         self.tree.nodes.first().map_or(0.0, |root| {
-            f64::from(root.aabb.min.abs().max(root.aabb.max.abs()).max_element())
+            f64::from(
+                root.aabb()
+                    .min
+                    .abs()
+                    .max(root.aabb().max.abs())
+                    .max_element(),
+            )
         })
     }
 }

@@ -294,7 +294,8 @@ fn nested(tree: &Tree) -> bool {
         n.is_leaf()
             || [n.first_index, n.first_index + 1].into_iter().all(|c| {
                 let child = &nodes[c as usize];
-                n.aabb.min.cmple(child.aabb.min).all() && child.aabb.max.cmple(n.aabb.max).all()
+                n.aabb().min.cmple(child.aabb().min).all()
+                    && child.aabb().max.cmple(n.aabb().max).all()
             })
     })
 }

@@ -857,8 +857,8 @@ pub(crate) fn ray_position_with(
     }
     // Wireframes and point clouds: the nearest vertex or edge near the ray.
     let far = snapshot.tree.tree.nodes.first().map(|root| {
-        let lo = root.aabb.min.as_dvec3();
-        let hi = root.aabb.max.as_dvec3();
+        let lo = root.aabb().min.as_dvec3();
+        let hi = root.aabb().max.as_dvec3();
         let mut d = 0.0f64;
         for k in 0..8 {
             let c = DVec3::new(

@@ -425,7 +425,7 @@ fn feature_leaves(
     let limit = prune(r);
     let node_box = |i: u32| {
         let n = &nodes[i as usize];
-        (n.aabb.min.as_dvec3(), n.aabb.max.as_dvec3())
+        (n.aabb().min.as_dvec3(), n.aabb().max.as_dvec3())
     };
     let passes = |lo: DVec3, hi: DVec3| {
         let b = object.region_bound(lo, hi);

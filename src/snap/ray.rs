@@ -225,7 +225,7 @@ fn wants(desc: &SnapDesc) -> Wants {
 /// see [`SnapContext::feature_reach`]).
 fn depth_bound(snapshot: &Snapshot, sight: &Sight, reach: &[(u32, DVec3, DVec3)]) -> Option<f64> {
     let root = snapshot.tree.tree.nodes.first()?;
-    let root_box = (root.aabb.min.as_dvec3(), root.aabb.max.as_dvec3());
+    let root_box = (root.aabb().min.as_dvec3(), root.aabb().max.as_dvec3());
     let boxes = std::iter::once(root_box).chain(reach.iter().map(|&(_, lo, hi)| (lo, hi)));
     let mut far = 0.0f64;
     for (lo, hi) in boxes {
