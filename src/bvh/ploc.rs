@@ -313,8 +313,10 @@ const TOP_BUCKETS: usize = 1 << (64 - LOW_BITS);
 /// buckets' counters cost more than they save.
 const RADIX_MIN: usize = 4096;
 /// Below this many keys a bucket of the first pass is sorted by comparison: its five digits'
-/// 10 240 counters, cleared and summed, cost about what a comparison sort of 500 keys does.
-const BUCKET_RADIX_MIN: usize = 512;
+/// 10 240 counters, cleared and summed, cost about what a comparison sort of that many keys
+/// does (of 512, 1 024, 2 048 and 4 096, the fewest instructions for the 100k and 1M torus
+/// builds).
+const BUCKET_RADIX_MIN: usize = 1024;
 
 #[inline(always)]
 fn top_digit(code: u64) -> usize {
