@@ -1,5 +1,7 @@
-//! A thin layer over `obvhs`: one tree per entity kind per mesh, and the traversals picking
-//! needs (obvhs builds the trees; it has no distance-bounded traversal, so that is ours).
+//! One tree per entity kind per mesh over `obvhs`'s data structures, and the traversals picking
+//! needs. The binary tree is our PLOC build (`ploc`), refined by obvhs's reinsertion pass and
+//! collapsed by us (`collapse`) into obvhs's compressed 8-wide nodes; obvhs has no
+//! distance-bounded traversal, so the walks are ours too.
 //!
 //! Trees are built in mesh-local `f32` coordinates. After the build, primitives are reordered
 //! into leaf order ("direct layout"), so a leaf's `first_index .. first_index + prim_count`
@@ -171,8 +173,9 @@ impl WideTree {
             let pad = pad * (1.0 + jitter);
             *b = Aabb::new(b.min - pad, b.max + pad);
         }
-        // Buffers too small for this tree are replaced by zeroed ones: the build's own writes
-        // are then the first touch of their pages (growing them would write every node twice).
+        // A binary tree too small for this one is replaced by a zeroed one: the build's own
+        // writes are then the first touch of its pages (growing it would write every node
+        // twice).
         let n = boxes.len();
         if builder.binary.nodes.capacity() < 2 * n - 1 {
             builder.binary = Bvh2::zeroed(n);
@@ -187,6 +190,8 @@ impl WideTree {
             .reinsertion
             .run(binary, params.reinsertion_batch_ratio, None);
         let bounds = *binary.nodes[0].aabb();
+        // A wide node's leaf encodes 1 to 3 primitives.
+        debug_assert!((1..=3).contains(&params.max_prims_per_leaf));
         let (mut nodes, order) =
             collapse::collapse(binary, params.max_prims_per_leaf, &mut builder.sizes);
         nodes.shrink_to_fit();

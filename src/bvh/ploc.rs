@@ -28,9 +28,10 @@ const SEARCH_DISTANCE: usize = 2;
 /// a pair is found faster and agreed on more often with one candidate per side.
 const NARROW_PASSES: usize = 2;
 
-/// Working memory of PLOC builds, reused across the trees of a mesh. Buffers only grow; a
-/// buffer too small for a tree is replaced by a fresh one, so a build's own writes are the
-/// first touch of its pages.
+/// Working memory of PLOC builds, reused across the trees of a mesh (largest first, so later
+/// builds fit in it). The sort's second buffer and the merge offsets, written at scattered
+/// places, are replaced by fresh zeroed ones when too small; the others are cleared and
+/// reserved (reallocated when too small).
 #[derive(Default)]
 pub(crate) struct PlocBuffers {
     /// `[Morton code, box index]`, and the radix sort's second buffer.
@@ -44,6 +45,10 @@ pub(crate) struct PlocBuffers {
 
 /// Builds the binary tree over `boxes` into `bvh` (its buffers reused): one leaf per box,
 /// whose `first_index` is the box's index (`bvh.primitive_indices` is the identity).
+///
+/// Boxes whose merge costs all tie (equal, evenly spaced boxes) merge one pair per pass, in
+/// quadratic time and a chain as deep as the box count, as obvhs's build does: the caller
+/// varies each box's padding with its index to break such ties (`WideTree::build_with`).
 #[inline(never)]
 pub(crate) fn build(buffers: &mut PlocBuffers, bvh: &mut Bvh2, boxes: &[Aabb]) {
     let n = boxes.len();
@@ -84,6 +89,9 @@ pub(crate) fn build(buffers: &mut PlocBuffers, bvh: &mut Bvh2, boxes: &[Aabb]) {
     let mut insert = 2 * n - 1;
     let mut passes = 0;
     while current.len() > 1 {
+        // Every pass merges at least the cheapest pair, which chose each other: a pass that
+        // merged nothing would repeat forever.
+        assert!(passes < n, "PLOC pass {passes} of {n} boxes merged nothing");
         let count = current.len();
         let merge = &mut merge[..count];
         if passes < NARROW_PASSES {
@@ -203,10 +211,12 @@ fn morton_keys(boxes: &[Aabb], keys: &mut Vec<[u64; 2]>) {
 }
 
 /// The 63-bit Morton code of a point in the unit cube: its coordinates scaled to 21 bits
-/// (truncated; out-of-range values saturate) with their bits interleaved, x lowest.
+/// (truncated, and clamped to the cube: a centre on the overall box's upper face, possible
+/// only for a box flat there, would scale to 2²¹) with their bits interleaved, x lowest.
 fn morton_code(unit: DVec3) -> u64 {
     let p = unit * f64::from(1u32 << 21);
-    spread_bits(p.x as u32) | spread_bits(p.y as u32) << 1 | spread_bits(p.z as u32) << 2
+    let cell = |v: f64| (v as u32).min(0x1f_ffff);
+    spread_bits(cell(p.x)) | spread_bits(cell(p.y)) << 1 | spread_bits(cell(p.z)) << 2
 }
 
 /// The low 21 bits of `a`, bit `k` moved to bit `3k`.
@@ -308,7 +318,7 @@ const DIGIT_BITS: u32 = 11;
 const BUCKETS: usize = 1 << DIGIT_BITS;
 const LOW_BITS: u32 = 55;
 const LOW_DIGITS: usize = LOW_BITS.div_ceil(DIGIT_BITS) as usize;
-const TOP_BUCKETS: usize = 1 << (64 - LOW_BITS);
+const TOP_BUCKETS: usize = 1 << (63 - LOW_BITS);
 /// Below this many keys the whole array is sorted by comparison: the first pass's and the
 /// buckets' counters cost more than they save.
 const RADIX_MIN: usize = 4096;
@@ -353,34 +363,50 @@ mod tests {
 
     #[test]
     fn radix_sort_orders_keys_as_a_stable_sort_does() {
-        for (n, seed) in [(5000, 1u64), (70_000, 2), (RADIX_MIN, 3)] {
-            let mut s = seed;
-            let keys: Vec<[u64; 2]> = (0..n as u64)
-                .map(|i| {
-                    s = s.wrapping_mul(6364136223846793005).wrapping_add(1);
-                    // Many ties in one top bucket, a few crowded top buckets (sorted by
-                    // every low digit), and codes spread over all of them.
-                    let mask = [0x7ff, u64::MAX >> 6, u64::MAX >> 1][(i % 3) as usize];
-                    let code = (s >> 1) & mask;
-                    [code, i]
-                })
-                .collect();
+        let check = |keys: Vec<[u64; 2]>, what: &str| {
             let mut expected = keys.clone();
             expected.sort_by_key(|k| k[0]);
-            let mut sorted = keys.clone();
-            let mut scratch = vec![[0; 2]; n];
+            let mut sorted = keys;
+            let mut scratch = vec![[0; 2]; sorted.len()];
             sort_keys(&mut sorted, &mut scratch);
-            assert_eq!(sorted, expected, "n = {n}");
+            assert_eq!(sorted, expected, "{what}");
+        };
+        let random_codes = |n: usize, seed: u64, code: &dyn Fn(u64, u64) -> u64| {
+            let mut s = seed;
+            (0..n as u64)
+                .map(|i| {
+                    s = s.wrapping_mul(6364136223846793005).wrapping_add(1);
+                    [code(s >> 1, i), i]
+                })
+                .collect::<Vec<_>>()
+        };
+        for (n, seed) in [
+            (5000, 1u64),
+            (70_000, 2),
+            (RADIX_MIN, 3),
+            (RADIX_MIN - 1, 4),
+        ] {
+            // Many ties in one top bucket, a few crowded top buckets (sorted by every low
+            // digit, an odd number of passes), and codes spread over all of them.
+            let mixed =
+                |r: u64, i: u64| r & [0x7ff, u64::MAX >> 6, u64::MAX >> 1][(i % 3) as usize];
+            check(random_codes(n, seed, &mixed), &format!("mixed, n = {n}"));
         }
+        // One bucket sorted by two digit passes (its result lands back in the buffer it
+        // started in and is copied out), and ties below the radix sort's minimum.
+        let two_digits = |r: u64, _| (r & 0x3f_ffff) | 3 << LOW_BITS;
+        check(random_codes(5000, 5, &two_digits), "one bucket, two digits");
+        let few = |r: u64, _| r % 7;
+        check(
+            random_codes(RADIX_MIN - 1, 6, &few),
+            "ties, comparison sort",
+        );
+        check(
+            random_codes(3 * BUCKET_RADIX_MIN, 7, &few),
+            "ties, small buckets",
+        );
         // Every digit shared: nothing moves.
-        let mut same = vec![[42u64, 0]; 5000];
-        for (i, k) in same.iter_mut().enumerate() {
-            k[1] = i as u64;
-        }
-        let mut scratch = vec![[0; 2]; 5000];
-        let expected = same.clone();
-        sort_keys(&mut same, &mut scratch);
-        assert_eq!(same, expected);
+        check(random_codes(5000, 8, &|_, _| 42), "every digit shared");
     }
 
     #[test]
@@ -389,6 +415,11 @@ mod tests {
         assert_eq!(spread_bits(0x1f_ffff), 0x1249_2492_4924_9249);
         let top = morton_code(DVec3::splat(1.0 - 1e-12));
         assert_eq!(top, (1u64 << 63) - 1);
+        assert_eq!(
+            morton_code(DVec3::ONE),
+            top,
+            "the upper face stays in the top cell"
+        );
         assert_eq!(morton_code(DVec3::new(0.5, 0.0, 0.0)), 1 << 60);
         assert_eq!(morton_code(DVec3::new(0.0, 0.0, 0.5)), 1 << 62);
     }
@@ -422,6 +453,22 @@ mod tests {
         }
         assert_eq!(reached, 2 * n - 1);
         assert!(seen.iter().all(|&s| s));
+        // Traversals size their stacks by the recorded depth.
+        let mut depth = 0;
+        let mut levels = vec![(0usize, 1usize)];
+        while let Some((i, d)) = levels.pop() {
+            depth = depth.max(d);
+            let node = &bvh.nodes[i];
+            if node.prim_count == 0 {
+                let c = node.first_index as usize;
+                levels.extend([(c, d + 1), (c + 1, d + 1)]);
+            }
+        }
+        assert!(
+            bvh.max_depth >= depth,
+            "max_depth {} < depth {depth}",
+            bvh.max_depth
+        );
     }
 
     #[test]
@@ -438,6 +485,55 @@ mod tests {
         let boxes = vec![Aabb::new(Vec3A::ZERO, Vec3A::ONE); 300];
         build(&mut buffers, &mut bvh, &boxes);
         check_tree(&bvh, &boxes);
+    }
+
+    #[test]
+    fn trees_equal_obvhs_ploc_builds_where_no_morton_codes_tie() {
+        use obvhs::ploc::{PlocBuilder, PlocSearchDistance, SortPrecision};
+        let lattice: Vec<Aabb> = {
+            // Equal boxes on a shuffled integer lattice: merge costs tie everywhere.
+            let mut cells: Vec<(u64, Vec3A)> = (0..2000u64)
+                .map(|i| {
+                    let c = Vec3A::new((i % 13) as f32, (i / 13 % 11) as f32, (i / 143) as f32);
+                    (i.wrapping_mul(0x9E37_79B9_7F4A_7C15), c)
+                })
+                .collect();
+            cells.sort_by_key(|&(k, _)| k);
+            cells
+                .iter()
+                .map(|&(_, c)| Aabb::new(c - 0.25, c + 0.25))
+                .collect()
+        };
+        let mut cases: Vec<Vec<Aabb>> = [2, 3, 17, 1000, RADIX_MIN + 1, 20_000]
+            .iter()
+            .enumerate()
+            .map(|(k, &n)| random_boxes(n, 40 + k as u64))
+            .collect();
+        cases.push(lattice);
+        let mut buffers = PlocBuffers::default();
+        for boxes in &cases {
+            let mut ours = Bvh2::default();
+            build(&mut buffers, &mut ours, boxes);
+            let mut theirs = Bvh2::default();
+            PlocBuilder::new().build_with_bvh(
+                &mut theirs,
+                PlocSearchDistance::VeryLow,
+                boxes,
+                (0..boxes.len() as u32).collect(),
+                SortPrecision::U64,
+                // obvhs's `search_depth_threshold`: passes searching one neighbour.
+                2,
+            );
+            let fields = |b: &Bvh2| -> Vec<_> {
+                b.nodes
+                    .iter()
+                    .map(|n| (n.min, n.max, n.prim_count, n.first_index))
+                    .collect()
+            };
+            assert_eq!(fields(&ours), fields(&theirs), "{} boxes", boxes.len());
+            assert_eq!(ours.max_depth, theirs.max_depth);
+            assert_eq!(ours.primitive_indices, theirs.primitive_indices);
+        }
     }
 
     #[test]
