@@ -576,6 +576,14 @@ fn lane_bounds(axes: [(BVec4A, Vec4); 3], scale_sq: f32) -> Vec4 {
     Vec4::select(mx & my & mz, d2, Vec4::INFINITY)
 }
 
+/// `bound` rounded up to `f32` (so no lane whose bound is at most `bound` fails
+/// [`lanes_within`]) and at most `f32::MAX` (so infinite lanes, which miss the query, never
+/// pass, even while nothing is found yet and `bound` is infinite), in every lane.
+#[inline(always)]
+fn lane_limit(bound: f64) -> Vec4 {
+    Vec4::splat(f32_at_least(bound).min(f32::MAX))
+}
+
 /// Bit `c` set for each of the eight lanes whose bound is at most `limit` (two four-lane
 /// compares).
 #[inline(always)]
@@ -934,7 +942,7 @@ impl WideTree {
             }
             Some(cut) => {
                 counters.nodes_visited += cut.len as u64;
-                let limit = Vec4::splat(f32_at_least(*best).min(f32::MAX));
+                let limit = lane_limit(*best);
                 for group in &cut.groups {
                     let bounds = cut_bounds8(group, q);
                     let mut survivors = lanes_within(&bounds, limit) & group.present;
@@ -993,7 +1001,7 @@ impl WideTree {
                 + f32::MIN_POSITIVE,
             scale_sq: (scale_sq as f32) * (1.0 - 1e-6),
         };
-        let limit = Vec4::splat(f32_at_least(reach_sq * (1.0 + 1e-9)).min(f32::MAX));
+        let limit = lane_limit(reach_sq * (1.0 + 1e-9));
         counters.nodes_visited += 1;
         if region_bound(&ball, self.bounds.min, self.bounds.max) > reach_sq * (1.0 + 1e-9) {
             return true;
@@ -1063,10 +1071,8 @@ impl WideTree {
         L: FnMut(usize, usize, &mut f64),
     {
         let mut children: [(f32, u32, u32); 8] = [(0.0, 0, 0); 8];
-        // `*best` rounded up to `f32`, at most f32::MAX so infinite bounds never pass even when
-        // nothing is found yet; only a leaf changes `*best`, so it is rounded again after each.
-        let limit_of = |best: f64| Vec4::splat(f32_at_least(best).min(f32::MAX));
-        let mut limit = limit_of(*best);
+        // Only a leaf changes `*best`, so the limit is rounded again after each.
+        let mut limit = lane_limit(*best);
         while let Some((id, count, entry_bound)) = next
             .take()
             .or_else(|| stack.pop().map(|(id, count, b)| (id, count, f64::from(b))))
@@ -1077,7 +1083,7 @@ impl WideTree {
             if id & LEAF != 0 {
                 counters.exact_tests += count as u64;
                 leaf((id & !LEAF) as usize, count as usize, best);
-                limit = limit_of(*best);
+                limit = lane_limit(*best);
                 continue;
             }
             let node = &self.nodes[id as usize];

@@ -245,22 +245,17 @@ fn sort_keys(keys: &mut [[u64; 2]], scratch: &mut [[u64; 2]]) {
         keys.sort_unstable();
         return;
     }
-    let mut starts = [0usize; TOP_BUCKETS + 1];
+    let mut next = [0u32; TOP_BUCKETS];
     for k in keys.iter() {
-        starts[top_digit(k[0]) + 1] += 1;
+        next[top_digit(k[0])] += 1;
     }
-    for b in 0..TOP_BUCKETS {
-        starts[b + 1] += starts[b];
-    }
-    let mut next = starts;
-    for &k in keys.iter() {
-        let slot = &mut next[top_digit(k[0])];
-        scratch[*slot] = k;
-        *slot += 1;
-    }
+    counts_to_starts(&mut next);
+    let starts = next;
+    scatter_by(keys, scratch, &mut next, top_digit);
+    // Bucket `b` now spans `starts[b]` up to `next[b]`.
     let mut counts = vec![[0u32; BUCKETS]; LOW_DIGITS];
-    for b in 0..TOP_BUCKETS {
-        let range = starts[b]..starts[b + 1];
+    for (&start, &end) in starts.iter().zip(&next) {
+        let range = start as usize..end as usize;
         let (bucket, out) = (&mut scratch[range.clone()], &mut keys[range]);
         if bucket.len() < BUCKET_RADIX_MIN {
             bucket.sort_unstable();
@@ -295,21 +290,40 @@ fn sort_low_digits<'a>(
         if c[digit(from[0][0], d)] as usize == n {
             continue;
         }
-        let mut start = 0u32;
-        for slot in c.iter_mut() {
-            let count = *slot;
-            *slot = start;
-            start += count;
-        }
-        for &k in from.iter() {
-            let slot = &mut c[digit(k[0], d)];
-            to[*slot as usize] = k;
-            *slot += 1;
-        }
+        counts_to_starts(c);
+        scatter_by(from, to, c, |code| digit(code, d));
         std::mem::swap(&mut from, &mut to);
         in_from = !in_from;
     }
     in_from
+}
+
+/// Turns per-digit key counts into each digit's first slot in the sorted order.
+#[inline(always)]
+fn counts_to_starts(counts: &mut [u32]) {
+    let mut start = 0;
+    for slot in counts {
+        let count = *slot;
+        *slot = start;
+        start += count;
+    }
+}
+
+/// Moves each key of `from` to `to` at the next slot of its digit (`next`: each digit's first
+/// slot, advanced as keys land, so it ends at the digit's last slot plus one), keeping the
+/// order of keys that share a digit.
+#[inline(always)]
+fn scatter_by(
+    from: &[[u64; 2]],
+    to: &mut [[u64; 2]],
+    next: &mut [u32],
+    digit_of: impl Fn(u64) -> usize,
+) {
+    for &k in from {
+        let slot = &mut next[digit_of(k[0])];
+        to[*slot as usize] = k;
+        *slot += 1;
+    }
 }
 
 /// Bits per digit of the buckets' passes: 2 048 counters per digit, five digits for the 55

@@ -132,11 +132,10 @@ pub(crate) struct Coherence {
     zone_saved: [f64; 3],
     /// Recent work of one tree search per kind (a running average).
     search_work: [f64; 3],
-    /// Measurements to skip (and the current back-off length) after zones that saved less
-    /// than they cost to measure: on a dense surface a zone may not outlive one step, and
-    /// measuring it would only add work.
-    backoff: [u32; 3],
-    backoff_len: [u32; 3],
+    /// Per kind, the measurements to skip after zones that saved less than they cost to
+    /// measure: on a dense surface a zone may not outlive one step, and measuring it would
+    /// only add work.
+    zone_backoff: [Backoff; 3],
     /// The objects of a zone's ball while it is checked (see `nearby_objects`).
     ball_objects: Vec<(f64, u32)>,
     /// The object set of a zone's ball, found again when a zone is checked after a commit.
@@ -161,10 +160,34 @@ pub(crate) struct Coherence {
     /// Per kind, a cut of that kind's tree in the object of its last searched winner, near
     /// where it won; the kind's searches start from it while it holds (see [`TreeCut`]).
     cuts: [TreeCut; 3],
-    /// Cuts to skip per kind, and the current back-off length, after cuts that were refused
-    /// or served fewer than two searches.
-    cut_backoff: [u32; 3],
-    cut_backoff_len: [u32; 3],
+    /// Cuts to skip per kind after cuts that were refused or served fewer than two searches.
+    cut_backoff: [Backoff; 3],
+}
+
+/// An exponential back-off: after a failure, the next `len` chances are skipped, `len`
+/// doubling (up to [`MAX_BACKOFF`]) while failures follow one another; a success resets it.
+#[derive(Clone, Copy, Debug, Default)]
+struct Backoff {
+    skip: u32,
+    len: u32,
+}
+
+impl Backoff {
+    fn failed(&mut self) {
+        self.len = (self.len * 2).clamp(1, MAX_BACKOFF);
+        self.skip = self.len;
+    }
+
+    fn succeeded(&mut self) {
+        self.len = 0;
+    }
+
+    /// Whether this chance is skipped (counting it).
+    fn waits(&mut self) -> bool {
+        let waits = self.skip > 0;
+        self.skip = self.skip.saturating_sub(1);
+        waits
+    }
 }
 
 /// Work done so far in a query, in child-box tests; an exact primitive computation costs
@@ -504,19 +527,14 @@ impl Coherence {
         if zone.live {
             zone.live = false;
             if self.zone_saved[index] > ZONE_PAYBACK * zone.cost {
-                self.backoff_len[index] = 0;
+                self.zone_backoff[index].succeeded();
             } else {
-                self.back_off(index);
+                self.zone_backoff[index].failed();
             }
             if index == 2 {
                 self.face_zone_stamp += 1;
             }
         }
-    }
-
-    fn back_off(&mut self, index: usize) {
-        self.backoff_len[index] = (self.backoff_len[index] * 2).clamp(1, MAX_BACKOFF);
-        self.backoff[index] = self.backoff_len[index];
     }
 
     /// Measures and stores the neutral zone of `kind` at `position` (after a tree search of
@@ -532,8 +550,7 @@ impl Coherence {
         scratch: &mut QueryScratch,
     ) -> bool {
         let index = kind_index(kind);
-        if self.backoff[index] > 0 {
-            self.backoff[index] -= 1;
+        if self.zone_backoff[index].waits() {
             return false;
         }
         let h = request.pick_distance;
@@ -618,7 +635,7 @@ impl Coherence {
             }
         } else {
             self.zones[index].near = near;
-            self.back_off(index);
+            self.zone_backoff[index].failed();
         }
         true
     }
@@ -683,13 +700,12 @@ impl Coherence {
             let served = cut.uses();
             cut.drop_cut();
             if served < 2 {
-                self.back_off_cuts(index);
+                self.cut_backoff[index].failed();
                 return;
             }
-            self.cut_backoff_len[index] = 0;
+            self.cut_backoff[index].succeeded();
         }
-        if self.cut_backoff[index] > 0 {
-            self.cut_backoff[index] -= 1;
+        if self.cut_backoff[index].waits() {
             return;
         }
         let step = self.step_estimate.unwrap_or(request.pick_distance * 0.25);
@@ -704,14 +720,8 @@ impl Coherence {
             &mut scratch.counters,
         );
         if !cut.is_live() {
-            self.back_off_cuts(index);
+            self.cut_backoff[index].failed();
         }
-    }
-
-    fn back_off_cuts(&mut self, index: usize) {
-        let len = (self.cut_backoff_len[index] * 2).clamp(1, MAX_BACKOFF);
-        self.cut_backoff_len[index] = len;
-        self.cut_backoff[index] = len;
     }
 
     /// The previous winner re-evaluated at this position, if it still meets the region.

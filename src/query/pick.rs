@@ -522,15 +522,8 @@ impl KindSearch<'_, '_> {
         counters: &mut TraversalCounters,
         evaluate: impl Fn(usize, f64) -> Option<Hit>,
     ) {
-        let KindSearch {
-            object,
-            slot,
-            kind,
-            priority,
-            frame,
-            cut,
-        } = *self;
-        let Some(tree) = object.instance.mesh.trees.tree(kind) else {
+        let (object, slot, frame) = (self.object, self.slot, self.frame);
+        let Some(tree) = object.instance.mesh.trees.tree(self.kind) else {
             return;
         };
         let mut best_key = best.map_or(f64::INFINITY, |b| prune_key(b.hit.distance));
@@ -539,16 +532,16 @@ impl KindSearch<'_, '_> {
         let query = object.region_query();
         // What can still matter lies within the region's circumradius and within the best
         // candidate's distance (the key is at least its square).
-        let start = cut.and_then(|cut| {
+        let start = self.cut.and_then(|cut| {
             let limit = frame.shape.circumradius(frame.h).min(best_key.sqrt());
-            cut.start_for(object, slot, kind, frame, limit)
+            cut.start_for(object, slot, self.kind, frame, limit)
         });
         let leaf = |first, count, key: &mut f64| {
             for i in first..first + count {
                 if let Some(hit) = evaluate(i, *key) {
                     offer(
                         best,
-                        priority,
+                        self.priority,
                         Candidate {
                             hit,
                             slot,
